@@ -17,6 +17,17 @@ def speed(t, tp, wp):
     return wp[0], 0.0
 
 
+def shaft_angle(t, tp, wp):
+    """θ(t) = ∫₀ᵗ ω dt for the piecewise-linear speed: whole trapezoids, then the part."""
+    angle = 0.0
+    for i in range(len(tp) - 1):
+        if t <= tp[i + 1]:
+            w_t = speed(t, tp, wp)[0]
+            return angle + 0.5 * (wp[i] + w_t) * (t - tp[i])
+        angle += 0.5 * (wp[i] + wp[i + 1]) * (tp[i + 1] - tp[i])
+    return angle + wp[-1] * (t - tp[-1])
+
+
 def dip(s, width, depth, radius):
     """Ball of radius R at arc s in a spall of width w: limited by the nearer edge."""
     if not 0.0 <= s < width:
@@ -28,8 +39,10 @@ def dip(s, width, depth, radius):
 
 
 def derivative(t, state, model):
-    """model: dict with the physical parameters (see make_model)."""
-    x, y, vx, vy, xh, yh, vxh, vyh, theta = state
+    """model: dict with the physical parameters (see make_model). The speed is prescribed,
+    so the shaft angle is θ(t) from the profile (state[8] only carries it along)."""
+    x, y, vx, vy, xh, yh, vxh, vyh, _ = state
+    theta = model.get("theta0", 0.0) + shaft_angle(t, model["tp"], model["wp"])
     w, wdot = speed(t, model["tp"], model["wp"])
     z = model["Z"]
     fx = fy = 0.0

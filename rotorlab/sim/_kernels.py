@@ -7,6 +7,7 @@ Parameter vector ``p`` (indices below), state vector (9,):
     shaft angle θ (rad). Ball j sits at ψ_j = ψ₀ + k_cage θ + 2πj/Z.
 Defects ``dfx`` (n, 4): [kind (0 outer, 1 inner, 2 ball), angle, width (m), depth (m)].
 Waviness ``wav`` (n, 4): [place (0 outer, 1 inner), order, amplitude (m), phase (rad)].
+Both are None for perfect races (a separate, faster compilation; see contacts_in_frame).
 Speed profile: breakpoints ``tp`` (s) and ``wp`` (rad/s), linear between them.
 """
 
@@ -44,9 +45,7 @@ P_KHY = 19
 P_CHX = 20
 P_CHY = 21
 P_CAGE0 = 22     # cage angle at t = 0 (rad)
-P_CPITCH = 23    # cos and sin of the ball pitch 2π/Z (computed once, not per call)
-P_SPITCH = 24
-N_PARAMS = 25
+N_PARAMS = 23    # then cos(2πj/Z), j = 0 … Z−1, and sin(2πj/Z): p has N_PARAMS + 2Z entries
 
 TWO_PI = 2.0 * math.pi
 
@@ -79,108 +78,150 @@ def spall_drop(s, width, depth, radius):
 
 @njit(cache=True, error_model="numpy")
 def _wrap(a):
-    a = a % TWO_PI
-    return a + TWO_PI if a < 0.0 else a
+    """a reduced to [0, 2π). floor, not %: fmod is several times slower and this runs for
+    every ball, spall and stage."""
+    a -= TWO_PI * math.floor(a / TWO_PI)
+    return a if a < TWO_PI else 0.0
 
 
 @njit(cache=True, error_model="numpy")
-def ball_profile_offset(j, psi, theta, p, dfx, wav):
-    """Loss of compression of ball j at angle ψ (m): spalls dip, waviness adds (negative)."""
-    off = 0.0
+def profile_offsets(cage, theta, p, dfx, wav, out):
+    """Loss of compression of every ball (m) into ``out`` (Z,): spalls dip, waviness adds
+    (negative). Ball j sits at ψ_j = cage + 2πj/Z; θ is the shaft angle. All balls in one
+    call: a call per ball costs more than the dips themselves."""
+    n_balls = int(p[P_Z])
+    pitch = TWO_PI / n_balls
     rb = p[P_RB]
+    for j in range(n_balls):
+        out[j] = 0.0
     for k in range(dfx.shape[0]):
         kind = int(dfx[k, 0])
         width = dfx[k, 2]
         depth = dfx[k, 3]
         if kind == 0:
-            off += spall_drop(p[P_RO] * _wrap(psi - dfx[k, 1]), width, depth, rb)
+            for j in range(n_balls):
+                out[j] += spall_drop(p[P_RO] * _wrap(cage + j * pitch - dfx[k, 1]), width,
+                                     depth, rb)
         elif kind == 1:
-            off += spall_drop(p[P_RI] * _wrap(psi - dfx[k, 1] - theta), width, depth, rb)
-        elif j == 0:
+            for j in range(n_balls):
+                out[j] += spall_drop(p[P_RI] * _wrap(cage + j * pitch - dfx[k, 1] - theta),
+                                     width, depth, rb)
+        else:  # on ball 0, turning with its spin, striking each race in turn
             beta = _wrap(dfx[k, 1] + p[P_KSPIN] * theta)
-            off += spall_drop(rb * beta, width, depth, rb)  # facing the outer race
-            off += spall_drop(rb * _wrap(beta - math.pi), width, depth, rb)  # the inner race
+            out[0] += spall_drop(rb * beta, width, depth, rb)  # facing the outer race
+            out[0] += spall_drop(rb * _wrap(beta - math.pi), width, depth, rb)  # the inner
     for k in range(wav.shape[0]):
-        angle = psi if wav[k, 0] == 0.0 else psi - theta
-        off -= wav[k, 2] * math.cos(wav[k, 1] * angle + wav[k, 3])
-    return off
+        for j in range(n_balls):
+            psi = cage + j * pitch
+            angle = psi if wav[k, 0] == 0.0 else psi - theta
+            out[j] -= wav[k, 2] * math.cos(wav[k, 1] * angle + wav[k, 3])
+
+
+@njit(cache=True, error_model="numpy")
+def contacts_in_frame(rx, ry, rvx, rvy, c, sn, p, off, q):
+    """:func:`ball_contacts` with the cosine ``c`` and sine ``sn`` of the cage angle and the
+    balls' profile offsets ``off`` (Z,) (from :func:`profile_offsets`; None for perfect
+    races) given: an integrator whose stages share a time computes them once. ``off`` may
+    be ``q`` itself. With ``off`` None numba compiles the offset away; the loop below has no
+    call in it, which keeps it four times faster than with the profile computed inside."""
+    n_balls = int(p[P_Z])
+    gap = p[P_GAP]
+    k = p[P_K]
+    cd = p[P_CD]
+    fx = 0.0
+    fy = 0.0
+    for j in range(n_balls):
+        # ball j's direction from the cage's by the tabulated pitch angles: independent per
+        # ball (rotating from ball to ball chains them, which is slower)
+        cp = p[N_PARAMS + j]
+        sp = p[N_PARAMS + n_balls + j]
+        cj = c * cp - sn * sp
+        sj = sn * cp + c * sp
+        delta = rx * cj + ry * sj - gap
+        if off is not None:
+            delta -= off[j]
+        f = 0.0
+        if delta > 0.0:
+            f = k * delta * math.sqrt(delta) + cd * (rvx * cj + rvy * sj)
+            if f < 0.0:  # a contact can push, never pull
+                f = 0.0
+        q[j] = f
+        fx -= f * cj
+        fy -= f * sj
+    return fx, fy
 
 
 @njit(cache=True, error_model="numpy")
 def ball_contacts(rx, ry, rvx, rvy, theta, p, dfx, wav, q):
     """Force (fx, fy) of the balls of one bearing (parameters ``p``, defects ``dfx``,
-    waviness ``wav``) on the journal, for the journal's motion (rx, ry, rvx, rvy) relative to
-    the outer ring and the shaft angle θ; the ball forces go to ``q`` (Z,)."""
-    n_balls = int(p[P_Z])
+    waviness ``wav``, both None for perfect races) on the journal, for the journal's motion
+    (rx, ry, rvx, rvy) relative to the outer ring and the shaft angle θ; the ball forces go
+    to ``q`` (Z,)."""
     cage = p[P_CAGE0] + p[P_KCAGE] * theta
-    pitch = TWO_PI / n_balls
     c = math.cos(cage)
     sn = math.sin(cage)
-    cp = p[P_CPITCH]
-    sp = p[P_SPITCH]
-    gap = p[P_GAP]
-    k = p[P_K]
-    cd = p[P_CD]
-    profiled = dfx.shape[0] > 0 or wav.shape[0] > 0
-    fx = 0.0
-    fy = 0.0
-    for j in range(n_balls):
-        delta = rx * c + ry * sn - gap
-        if profiled:
-            delta -= ball_profile_offset(j, cage + j * pitch, theta, p, dfx, wav)
-        f = 0.0
-        if delta > 0.0:
-            f = k * delta * math.sqrt(delta) + cd * (rvx * c + rvy * sn)
-            if f < 0.0:  # a contact can push, never pull
-                f = 0.0
-        q[j] = f
-        fx -= f * c
-        fy -= f * sn
-        c, sn = c * cp - sn * sp, sn * cp + c * sp  # rotate to the next ball
-    return fx, fy
+    if dfx is None:
+        return contacts_in_frame(rx, ry, rvx, rvy, c, sn, p, None, q)
+    profile_offsets(cage, theta, p, dfx, wav, q)
+    return contacts_in_frame(rx, ry, rvx, rvy, c, sn, p, q, q)
 
 
 @njit(cache=True, error_model="numpy")
 def rhs(t, s, p, tp, wp, dfx, wav, ds, q):
-    """Time derivative ``ds`` (9,) of the state ``s`` and the ball forces ``q`` (Z,) in N."""
+    """Time derivative ``ds`` (9,) of the state ``s`` and the ball forces ``q`` (Z,) in N.
+    (The adaptive integrator's right-hand side; RK4 uses the fused :func:`integrate_rk4`.)"""
     w, wdot = speed_at(t, tp, wp)
     theta = s[8]
     fx, fy = ball_contacts(s[0] - s[4], s[1] - s[5], s[2] - s[6], s[3] - s[7], theta, p, dfx,
                            wav, q)
-    ang = theta + p[P_UPH]
-    me = p[P_ME]
-    fux = me * (w * w * math.cos(ang) + wdot * math.sin(ang))
-    fuy = me * (w * w * math.sin(ang) - wdot * math.cos(ang))
-    m = p[P_M]
+    fux, fuy = unbalance_force(p[P_ME], theta + p[P_UPH], w, wdot)
+    ax, ay, axh, ayh = _accelerations(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], fx, fy,
+                                      fux, fuy, p)
     ds[0] = s[2]
     ds[1] = s[3]
-    ds[2] = (fx + p[P_FX] + fux - p[P_C] * s[2] - p[P_KS] * s[0]) / m
-    ds[3] = (fy + p[P_FY] + fuy - p[P_C] * s[3] - p[P_KS] * s[1]) / m
-    if p[P_HAS_H] != 0.0:
-        mh = p[P_MH]
-        ds[4] = s[6]
-        ds[5] = s[7]
-        ds[6] = (-fx - p[P_KHX] * s[4] - p[P_CHX] * s[6]) / mh
-        ds[7] = (-fy - p[P_KHY] * s[5] - p[P_CHY] * s[7]) / mh
-    else:
-        ds[4] = 0.0
-        ds[5] = 0.0
-        ds[6] = 0.0
-        ds[7] = 0.0
+    ds[2] = ax
+    ds[3] = ay
+    ds[4] = s[6]
+    ds[5] = s[7]
+    ds[6] = axh
+    ds[7] = ayh
     ds[8] = w
 
 
 @njit(cache=True, error_model="numpy")
+def unbalance_force(me, angle, w, wdot):
+    """Force (N) of a mass × radius ``me`` at ``angle`` on a shaft turning at ω, dω/dt."""
+    if me == 0.0:
+        return 0.0, 0.0
+    ca = math.cos(angle)
+    sa = math.sin(angle)
+    return me * (w * w * ca + wdot * sa), me * (w * w * sa - wdot * ca)
+
+
+@njit(cache=True, error_model="numpy")
+def _accelerations(x, y, vx, vy, xh, yh, vxh, vyh, fx, fy, fux, fuy, p):
+    """Journal and housing accelerations for ball forces (fx, fy) on the journal."""
+    m = p[P_M]
+    ax = (fx + p[P_FX] + fux - p[P_C] * vx - p[P_KS] * x) / m
+    ay = (fy + p[P_FY] + fuy - p[P_C] * vy - p[P_KS] * y) / m
+    if p[P_HAS_H] == 0.0:
+        return ax, ay, 0.0, 0.0
+    mh = p[P_MH]
+    return (ax, ay, (-fx - p[P_KHX] * xh - p[P_CHX] * vxh) / mh,
+            (-fy - p[P_KHY] * yh - p[P_CHY] * vyh) / mh)
+
+
+@njit(cache=True, error_model="numpy")
 def _store(i, s, ds, q, states, accel, forces):
-    """Write sample i from the state ``s`` and its derivative ``ds`` (already evaluated)."""
+    """Write sample i (time is the last axis) from ``s`` and its derivative ``ds``."""
     for m in range(9):
-        states[i, m] = s[m]
-    accel[i, 0] = ds[2]
-    accel[i, 1] = ds[3]
-    accel[i, 2] = ds[6]
-    accel[i, 3] = ds[7]
+        states[m, i] = s[m]
+    accel[0, i] = ds[2]
+    accel[1, i] = ds[3]
+    accel[2, i] = ds[6]
+    accel[3, i] = ds[7]
     for j in range(q.shape[0]):
-        forces[i, j] = q[j]
+        forces[j, i] = q[j]
 
 
 @njit(cache=True, error_model="numpy")
@@ -190,46 +231,138 @@ def _record(i, t, s, p, tp, wp, dfx, wav, ds, q, states, accel, forces):
 
 
 @njit(cache=True, error_model="numpy")
-def _rk4_step(t, h, s, k1, p, tp, wp, dfx, wav, k2, k3, k4, tmp, q):
-    """One classical RK4 step from (t, s) with the derivative k1 already at s; s updated."""
-    n = s.shape[0]
-    for m in range(n):
-        tmp[m] = s[m] + 0.5 * h * k1[m]
-    rhs(t + 0.5 * h, tmp, p, tp, wp, dfx, wav, k2, q)
-    for m in range(n):
-        tmp[m] = s[m] + 0.5 * h * k2[m]
-    rhs(t + 0.5 * h, tmp, p, tp, wp, dfx, wav, k3, q)
-    for m in range(n):
-        tmp[m] = s[m] + h * k3[m]
-    rhs(t + h, tmp, p, tp, wp, dfx, wav, k4, q)
-    for m in range(n):
-        s[m] += h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m])
+def profile_angles(tp, wp):
+    """∫₀^{tp[i]} ω dt at every breakpoint of the profile (rad)."""
+    ap = np.zeros(tp.shape[0])
+    for i in range(1, tp.shape[0]):
+        ap[i] = ap[i - 1] + 0.5 * (wp[i] + wp[i - 1]) * (tp[i] - tp[i - 1])
+    return ap
+
+
+@njit(cache=True, error_model="numpy")
+def motion_at(t, tp, wp, ap):
+    """Shaft angle turned since t = 0 (rad), ω (rad/s) and dω/dt (rad/s²) at time t, exact
+    for the piecewise-linear profile (``ap`` from :func:`profile_angles`)."""
+    n = tp.shape[0]
+    if n == 1 or t >= tp[n - 1]:
+        return ap[n - 1] + wp[n - 1] * (t - tp[n - 1]), wp[n - 1], 0.0
+    i = 0
+    while i < n - 2 and t >= tp[i + 1]:
+        i += 1
+    slope = (wp[i + 1] - wp[i]) / (tp[i + 1] - tp[i])
+    dt = t - tp[i]
+    return ap[i] + (wp[i] + 0.5 * slope * dt) * dt, wp[i] + slope * dt, slope
+
+
+@njit(cache=True, error_model="numpy")
+def _frame(t, theta0, tp, wp, ap, p):
+    """Everything the right-hand side needs that depends on time only: shaft angle, cage
+    angle with its cosine and sine, and the unbalance force."""
+    turned, w, wdot = motion_at(t, tp, wp, ap)
+    theta = theta0 + turned
+    cage = p[P_CAGE0] + p[P_KCAGE] * theta
+    fux, fuy = unbalance_force(p[P_ME], theta + p[P_UPH], w, wdot)
+    return theta, cage, math.cos(cage), math.sin(cage), fux, fuy
+
+
+@njit(cache=True, error_model="numpy")
+def _stage(x, y, vx, vy, xh, yh, vxh, vyh, c, sn, fux, fuy, p, off, q):
+    fx, fy = contacts_in_frame(x - xh, y - yh, vx - vxh, vy - vyh, c, sn, p, off, q)
+    return _accelerations(x, y, vx, vy, xh, yh, vxh, vyh, fx, fy, fux, fuy, p)
 
 
 @njit(cache=True, error_model="numpy")
 def integrate_rk4(s0, t_out, n_sub, p, tp, wp, dfx, wav, states, accel, forces):
     """Classical RK4 with ``n_sub`` equal steps between consecutive output times ``t_out``.
-    Writes ``states`` (n_t, 9), ``accel`` (n_t, 4), ``forces`` (n_t, Z). The derivative
-    evaluated for a sample (accelerations, ball forces) is the first stage of the next step,
-    so each step costs exactly four right-hand sides."""
-    n = s0.shape[0]
-    s = s0.copy()
-    k1 = np.empty(n)
-    k2 = np.empty(n)
-    k3 = np.empty(n)
-    k4 = np.empty(n)
-    tmp = np.empty(n)
+    Writes ``states`` (9, n_t), ``accel`` (4, n_t), ``forces`` (Z, n_t).
+
+    The shaft angle is not integrated: the speed is prescribed, so θ(t) = θ₀ + ∫ω dt is
+    known exactly at every stage time. Stages 2 and 3 share their time, so each step needs
+    the cage's cosine and sine, the unbalance force and the profile offsets at two new
+    times, not four, and the derivative evaluated for a sample (accelerations, ball forces)
+    is the first stage of the next step: four contact evaluations per step. The state lives
+    in local variables (the stages are fused; no array traffic inside a step)."""
+    z = int(p[P_Z])
+    if dfx is None:
+        return _rk4_loop(s0, t_out, n_sub, p, tp, wp, dfx, wav, None, None, states, accel,
+                         forces)
+    return _rk4_loop(s0, t_out, n_sub, p, tp, wp, dfx, wav, np.empty(z), np.empty(z), states,
+                     accel, forces)
+
+
+@njit(cache=True, error_model="numpy")
+def _rk4_loop(s0, t_out, n_sub, p, tp, wp, dfx, wav, off_m, off_1, states, accel, forces):
+    """:func:`integrate_rk4`; ``off_m`` / ``off_1`` hold the profile offsets at the middle
+    and the end of the step (None, None for perfect races)."""
+    ap = profile_angles(tp, wp)
+    theta0 = s0[8]
+    x, y, vx, vy, xh, yh, vxh, vyh = s0[0], s0[1], s0[2], s0[3], s0[4], s0[5], s0[6], s0[7]
     q = np.empty(int(p[P_Z]))
-    _record(0, t_out[0], s, p, tp, wp, dfx, wav, k1, q, states, accel, forces)
-    for i in range(t_out.shape[0] - 1):
-        h = (t_out[i + 1] - t_out[i]) / n_sub
-        t = t_out[i]
-        for sub in range(n_sub):
-            if sub > 0:
-                rhs(t, s, p, tp, wp, dfx, wav, k1, q)
-            _rk4_step(t, h, s, k1, p, tp, wp, dfx, wav, k2, k3, k4, tmp, q)
-            t += h
-        _record(i + 1, t_out[i + 1], s, p, tp, wp, dfx, wav, k1, q, states, accel, forces)
+    th1, cg1, c1, s1, ux1, uy1 = _frame(t_out[0], theta0, tp, wp, ap, p)
+    if off_1 is not None:
+        profile_offsets(cg1, th1, p, dfx, wav, off_1)
+    ax1, ay1, axh1, ayh1 = _stage(x, y, vx, vy, xh, yh, vxh, vyh, c1, s1, ux1, uy1, p, off_1,
+                                  q)
+    n_t = t_out.shape[0]
+    for i in range(n_t):
+        if i > 0:
+            h = (t_out[i] - t_out[i - 1]) / n_sub
+            t = t_out[i - 1]
+            for sub in range(n_sub):
+                if sub > 0:
+                    ax1, ay1, axh1, ayh1 = _stage(x, y, vx, vy, xh, yh, vxh, vyh, c1, s1, ux1,
+                                                  uy1, p, off_1, q)
+                thm, cgm, cm, sm, uxm, uym = _frame(t + 0.5 * h, theta0, tp, wp, ap, p)
+                # the end of the last substep is the next output time itself
+                t_end = t_out[i] if sub == n_sub - 1 else t + h
+                th1, cg1, c1, s1, ux1, uy1 = _frame(t_end, theta0, tp, wp, ap, p)
+                if off_m is not None:
+                    profile_offsets(cgm, thm, p, dfx, wav, off_m)
+                    profile_offsets(cg1, th1, p, dfx, wav, off_1)
+                hh = 0.5 * h
+                x2, y2, xh2, yh2 = x + hh * vx, y + hh * vy, xh + hh * vxh, yh + hh * vyh
+                vx2, vy2 = vx + hh * ax1, vy + hh * ay1
+                vxh2, vyh2 = vxh + hh * axh1, vyh + hh * ayh1
+                ax2, ay2, axh2, ayh2 = _stage(x2, y2, vx2, vy2, xh2, yh2, vxh2, vyh2, cm, sm,
+                                              uxm, uym, p, off_m, q)
+                x3, y3, xh3, yh3 = x + hh * vx2, y + hh * vy2, xh + hh * vxh2, yh + hh * vyh2
+                vx3, vy3 = vx + hh * ax2, vy + hh * ay2
+                vxh3, vyh3 = vxh + hh * axh2, vyh + hh * ayh2
+                ax3, ay3, axh3, ayh3 = _stage(x3, y3, vx3, vy3, xh3, yh3, vxh3, vyh3, cm, sm,
+                                              uxm, uym, p, off_m, q)
+                x4, y4, xh4, yh4 = x + h * vx3, y + h * vy3, xh + h * vxh3, yh + h * vyh3
+                vx4, vy4 = vx + h * ax3, vy + h * ay3
+                vxh4, vyh4 = vxh + h * axh3, vyh + h * ayh3
+                ax4, ay4, axh4, ayh4 = _stage(x4, y4, vx4, vy4, xh4, yh4, vxh4, vyh4, c1, s1,
+                                              ux1, uy1, p, off_1, q)
+                h6 = h / 6.0
+                x += h6 * (vx + 2.0 * vx2 + 2.0 * vx3 + vx4)
+                y += h6 * (vy + 2.0 * vy2 + 2.0 * vy3 + vy4)
+                xh += h6 * (vxh + 2.0 * vxh2 + 2.0 * vxh3 + vxh4)
+                yh += h6 * (vyh + 2.0 * vyh2 + 2.0 * vyh3 + vyh4)
+                vx += h6 * (ax1 + 2.0 * ax2 + 2.0 * ax3 + ax4)
+                vy += h6 * (ay1 + 2.0 * ay2 + 2.0 * ay3 + ay4)
+                vxh += h6 * (axh1 + 2.0 * axh2 + 2.0 * axh3 + axh4)
+                vyh += h6 * (ayh1 + 2.0 * ayh2 + 2.0 * ayh3 + ayh4)
+                t += h
+            # the sample's derivative, reused as the first stage of the next step
+            ax1, ay1, axh1, ayh1 = _stage(x, y, vx, vy, xh, yh, vxh, vyh, c1, s1, ux1, uy1, p,
+                                          off_1, q)
+        states[0, i] = x
+        states[1, i] = y
+        states[2, i] = vx
+        states[3, i] = vy
+        states[4, i] = xh
+        states[5, i] = yh
+        states[6, i] = vxh
+        states[7, i] = vyh
+        states[8, i] = th1
+        accel[0, i] = ax1
+        accel[1, i] = ay1
+        accel[2, i] = axh1
+        accel[3, i] = ayh1
+        for j in range(q.shape[0]):
+            forces[j, i] = q[j]
     return 0
 
 
@@ -324,7 +457,7 @@ def integrate_dopri5(s0, t_out, rtol, atol, h_min, p, tp, wp, dfx, wav, states, 
 # Reduced rotor (Craig–Bampton): coordinates q (n,), the first 2·n_b of which are the
 # physical translations (x, y) of the shaft at the bearings. State vector:
 #   [q (n), q̇ (n), housing (4 per bearing: xh, yh, vxh, vyh), θ]
-# Bearing parameters ``bp`` (n_b, N_PARAMS) use the same indices as the bearing kernel
+# Bearing parameters ``bp`` (n_b, N_PARAMS + 2·max Z) use the same indices as the bearing kernel
 # (P_M unused; P_FX/P_FY are the housing's own weight); housing data in bp[:, P_HAS_H …].
 # The ball contacts are :func:`ball_contacts`, the same as for one bearing.
 

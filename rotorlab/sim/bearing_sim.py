@@ -140,6 +140,8 @@ def simulate_bearing(
                     slip=slip, housing=housing, cage_angle=cage_angle)
     dfx = pack_defects(bearing, defects)
     wav = pack_waviness(waviness)
+    if dfx.shape[0] == 0 and wav.shape[0] == 0:
+        dfx = wav = None  # perfect races: the kernels compile without the profile code
     s0 = _static_start(bearing, load, theta, cage_angle, force, housing)
     s0[2:4] = [v.real("initial_velocity[0]", initial_velocity[0], "m/s"),
                v.real("initial_velocity[1]", initial_velocity[1], "m/s")]
@@ -148,9 +150,10 @@ def simulate_bearing(
                       "floats inside the clearance (the result is the unloaded rest state)",
                       stacklevel=2)
     t_out = np.arange(n_t) / fs
-    states = np.empty((n_t, 9))
-    accel = np.empty((n_t, 4))
-    forces = np.empty((n_t, bearing.n_balls))
+    # time is the last axis, as in the result: the arrays below are views, not copies
+    states = np.empty((9, n_t))
+    accel = np.empty((4, n_t))
+    forces = np.empty((bearing.n_balls, n_t))
     tp, wp = profile.times, profile.speeds
     stats = {}
     start = time.perf_counter()
@@ -181,14 +184,14 @@ def simulate_bearing(
     with_housing = housing is not None
     return BearingSimulation(
         time=t_out,
-        displacement=states[:, 0:2].T.copy(),
-        velocity=states[:, 2:4].T.copy(),
-        acceleration=accel[:, 0:2].T.copy(),
-        housing_displacement=states[:, 4:6].T.copy() if with_housing else None,
-        housing_acceleration=accel[:, 2:4].T.copy() if with_housing else None,
-        ball_forces=forces.T.copy(),
-        shaft_angle=states[:, 8].copy(),
-        cage_angle=cage_angle + p[kern.P_KCAGE] * states[:, 8],
+        displacement=states[0:2],
+        velocity=states[2:4],
+        acceleration=accel[0:2],
+        housing_displacement=states[4:6] if with_housing else None,
+        housing_acceleration=accel[2:4] if with_housing else None,
+        ball_forces=forces,
+        shaft_angle=states[8],
+        cage_angle=cage_angle + p[kern.P_KCAGE] * states[8],
         fs=fs,
         frequencies=bearing_frequencies(bearing, mean_speed),
         method=method,

@@ -41,7 +41,8 @@ def pack_params(bearing: BallBearing, *, journal_mass: float, journal_damping: f
                 housing: HousingModel | None, cage_angle: float) -> np.ndarray:
     """The parameter vector ``p`` of :mod:`rotorlab.sim._kernels`."""
     gamma = bearing.diameter_ratio
-    p = np.zeros(kern.N_PARAMS)
+    z = bearing.n_balls
+    p = np.zeros(kern.N_PARAMS + 2 * z)
     p[kern.P_Z] = bearing.n_balls
     p[kern.P_GAP] = 0.5 * bearing.clearance
     p[kern.P_K] = ball_stiffness(bearing)
@@ -64,8 +65,9 @@ def pack_params(bearing: BallBearing, *, journal_mass: float, journal_damping: f
         p[kern.P_MH], p[kern.P_KHX], p[kern.P_KHY] = housing.mass, housing.kx, housing.ky
         p[kern.P_CHX], p[kern.P_CHY] = housing.cx, housing.cy
     p[kern.P_CAGE0] = cage_angle
-    p[kern.P_CPITCH] = math.cos(2.0 * math.pi / bearing.n_balls)
-    p[kern.P_SPITCH] = math.sin(2.0 * math.pi / bearing.n_balls)
+    pitch = 2.0 * np.pi * np.arange(z) / z  # each ball's angle ahead of ball 0
+    p[kern.N_PARAMS: kern.N_PARAMS + z] = np.cos(pitch)
+    p[kern.N_PARAMS + z:] = np.sin(pitch)
     return p
 
 

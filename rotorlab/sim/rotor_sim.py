@@ -174,17 +174,18 @@ def simulate_rotor(
     nodes = tuple(s.node for s in ball)
     red = craig_bampton(linear, nodes, cutoff_hz)
     n = red.K.shape[0]
-    bp = np.zeros((len(ball), kern.N_PARAMS))
+    bp = np.zeros((len(ball), kern.N_PARAMS + 2 * max(s.bearing.n_balls for s in ball)))
     per_bearing = []
     for b, s in enumerate(ball):
         h = housings.get(s.node)
         if h is not None and not isinstance(h, HousingModel):
             raise TypeError(f"housings[{s.node}] must be a HousingModel")
-        bp[b] = pack_params(s.bearing, journal_mass=1.0, journal_damping=0.0,
-                            journal_stiffness=0.0, contact_damping=contact_damping,
-                            load=np.array([0.0, -(h.mass * GRAVITY if h else 0.0)]),
-                            unbalance=0.0, unbalance_phase=0.0, slip=0.0, housing=h,
-                            cage_angle=0.0)
+        row = pack_params(s.bearing, journal_mass=1.0, journal_damping=0.0,
+                          journal_stiffness=0.0, contact_damping=contact_damping,
+                          load=np.array([0.0, -(h.mass * GRAVITY if h else 0.0)]),
+                          unbalance=0.0, unbalance_phase=0.0, slip=0.0, housing=h,
+                          cage_angle=0.0)
+        bp[b, : row.size] = row
         per_bearing.append(pack_defects(s.bearing, defects.get(s.node, ())))
     # one (m, 4) table per bearing; rows of zero width (no dip anywhere) pad the shorter ones
     dfx = np.zeros((len(ball), max(1, max(len(d) for d in per_bearing)), 4))

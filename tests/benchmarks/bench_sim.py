@@ -67,6 +67,10 @@ def main(quick: bool = False) -> list[dict]:
     simulate_bearing(BEARING, SPEED, LOAD, 0.01, FS)  # compile / load from cache
     sim_s = timeit_best(lambda: simulate_bearing(BEARING, SPEED, LOAD, 1.0, FS),
                         repeat=repeat)
+    spall = (rl.sim.Spall("outer", 1.5e-3, 20e-6),)
+    simulate_bearing(BEARING, SPEED, LOAD, 0.01, FS, defects=spall)
+    spall_s = timeit_best(lambda: simulate_bearing(BEARING, SPEED, LOAD, 1.0, FS,
+                                                   defects=spall), repeat=repeat)
     sim = simulate_bearing(BEARING, SPEED, LOAD, 1.0, FS)
     steps = sim.stats["steps"]
     contact_ns = sim_s / (steps * 4 * BEARING.n_balls) * 1e9  # 4 stages per RK4 step
@@ -90,6 +94,8 @@ def main(quick: bool = False) -> list[dict]:
     return [
         row("simulate_bearing 6206, 1 s at 50 kHz (RK4)", sim_s, "real time", 1.0,
             "ratio ≤ 1/50", sim_s <= 1.0 / 50.0),
+        row("the same with an outer-race spall", spall_s, "real time", 1.0, "(information)",
+            True),
         row("same model, per simulated second", sim_s, "solve_ivp RK45 + numpy RHS", ivp_s,
             "ratio ≤ 1/100", sim_s <= ivp_s / 100.0),
         row(f"results: max |Δ| / motion (solve_ivp vs RK4) = {mismatch:.1e}", mismatch,
