@@ -9,6 +9,7 @@ import json
 import numpy as np
 import plotly.graph_objects as go
 import pytest
+import scipy.signal
 
 import rotorlab as rl
 from rotorlab.plotting.spectra import (
@@ -317,6 +318,10 @@ def test_anti_alias_decimate_passes_the_band_and_stops_above_it():
     assert np.std(anti_alias_decimate(low, q)[middle]) == pytest.approx(np.std(low), rel=1e-3)
     assert np.std(anti_alias_decimate(high, q)[middle]) < 1e-3 * np.std(high)
     assert anti_alias_decimate(low, 1) is low
+    # it is scipy's filtfilt (odd extension, |H|²) applied as one FFT convolution, ends too
+    taps = scipy.signal.firwin(81, 0.4)
+    np.testing.assert_allclose(anti_alias_decimate(high, q),
+                               scipy.signal.filtfilt(taps, [1.0], high)[::q], rtol=0, atol=1e-12)
     with pytest.raises(ValueError, match="decimate=1.5"):
         anti_alias_decimate(low, 1.5)
 

@@ -177,3 +177,19 @@ def test_bad_speeds():
         rl.bearing_frequencies(b, 1.0, contact_angle=2.0)
     with pytest.raises(TypeError):
         rl.bearing_frequencies("6206", 1.0)
+
+
+def test_slip_shortens_the_cage_and_spin_speeds_relative_to_the_outer_ring():
+    # slip s: f_c − f_o = (1 − s)·(f_i − f_o)(1 − γ)/2 and the spin likewise (definition);
+    # BPFO = Z|f_c − f_o| scales by (1 − s), BPFI = Z|f_i − f_c| grows to keep the sum Z|f_i − f_o|
+    b = rl.bearing("6206")
+    for wo in (0.0, 30.0):
+        pure = rl.bearing_frequencies(b, 125.0, wo)
+        slow = rl.bearing_frequencies(b, 125.0, wo, slip=0.02)
+        assert slow.cage_hz - slow.outer_hz == pytest.approx(0.98 * (pure.cage_hz - pure.outer_hz),
+                                                             rel=1e-12)
+        assert slow.bpfo == pytest.approx(0.98 * pure.bpfo, rel=1e-12)
+        assert slow.bsf == pytest.approx(0.98 * pure.bsf, rel=1e-12)
+        assert slow.bpfo + slow.bpfi == pytest.approx(pure.bpfo + pure.bpfi, rel=1e-12)
+    with pytest.raises(ValueError, match="slip"):
+        rl.bearing_frequencies(b, 125.0, slip=0.6)

@@ -168,6 +168,51 @@ def test_inner_race_defect_has_shaft_speed_sidebands():
     assert level(f.bpfi - f.inner_hz) > 5 * floor and level(f.bpfi + f.inner_hz) > 5 * floor
 
 
+def test_slip_moves_the_defect_lines_and_the_markers_follow():
+    # 4 % slip: BPFO falls from 70.90 to 68.07 Hz (0.96 × Z·f_c for a fixed outer ring). The
+    # envelope line of an outer spall sits on the slipping BPFO that sim.frequencies reports
+    # (0.5 Hz bins: within 2 bins), 2.8 Hz away from the no-slip one
+    sim = simulate_bearing(B, rl.rpm(1200), 500.0, 2.0, 20000.0, slip=0.04,
+                           defects=[Spall("outer", 1.5e-3, 20e-6)])
+    pure = rl.bearing_frequencies(B, rl.rpm(1200))
+    assert sim.frequencies.bpfo == pytest.approx(0.96 * pure.bpfo, rel=1e-12)
+    got = _envelope_peak(sim.acceleration[1], sim.fs, (2000, 8000), 50.0, 100.0)
+    assert got == pytest.approx(sim.frequencies.bpfo, abs=1.0)
+    assert abs(got - pure.bpfo) > 2.0
+
+
+def test_oversample_is_a_finer_run_through_the_anti_aliasing_filter():
+    from rotorlab.signal import spectrum
+
+    spall = [Spall("outer", 1.5e-3, 20e-6)]
+    fs = 5000.0
+    over = simulate_bearing(B, rl.rpm(1200), 500.0, 1.0, fs, defects=spall, oversample=8)
+    fine = simulate_bearing(B, rl.rpm(1200), 500.0, 1.0, 8 * fs, defects=spall)
+    point = simulate_bearing(B, rl.rpm(1200), 500.0, 1.0, fs, defects=spall)
+    assert over.fs == fs and over.time.size == point.time.size
+    # exactly the fine run decimated (same steps: both integrate at 40 kHz); the decimator
+    # itself is scipy's filtfilt (tested in test_defect_app)
+    np.testing.assert_allclose(over.acceleration,
+                               rl.signal.anti_alias_decimate(fine.acceleration, 8),
+                               rtol=0, atol=1e-12 * np.abs(fine.acceleration).max())
+    np.testing.assert_array_equal(over.ball_forces, fine.ball_forces[:, ::8])
+    np.testing.assert_array_equal(over.shaft_angle, fine.shaft_angle[::8])
+
+    def band(sim, lo, hi):
+        s = spectrum(sim.acceleration[1], sim.fs)
+        keep = (s.frequencies_hz >= lo) & (s.frequencies_hz < hi)
+        return np.sqrt(np.sum(s.amplitude[keep] ** 2))
+
+    # above the filter (0.85–1 × fs/2) the strikes' folded content is gone (measured 50 dB
+    # down), below 0.6 × fs/2 the filtered signal is the fine one's (measured 0.3 %; 1 %)
+    assert band(over, 2125, 2500) < 1e-2 * band(point, 2125, 2500)
+    assert band(over, 100, 1500) == pytest.approx(band(fine, 100, 1500), rel=1e-2)
+    with pytest.raises(ValueError, match="oversample=0"):
+        simulate_bearing(B, 100.0, 100.0, 0.01, 1e4, oversample=0)
+    with pytest.raises(TypeError, match="oversample must be an integer"):
+        simulate_bearing(B, 100.0, 100.0, 0.01, 1e4, oversample=1.5)
+
+
 def test_bad_input():
     with pytest.raises(ValueError, match="wider than the outer race"):
         simulate_bearing(B, 100.0, 100.0, 0.01, 1e4, defects=[Spall("outer", 0.2, 1e-6)])

@@ -141,6 +141,7 @@ def bearing_frequencies(
     outer_speed=0.0,
     *,
     contact_angle: float | None = None,
+    slip: float = 0.0,
 ) -> BearingFrequencies:
     """Kinematic frequencies of ``bearing``.
 
@@ -151,6 +152,10 @@ def bearing_frequencies(
         Ring angular speeds in rad/s, signed, the same positive sense for both.
     contact_angle : float, optional
         Contact angle in rad, [0, π/2); defaults to ``bearing.contact_angle``.
+    slip : float, optional
+        Fraction [0, 0.5) by which the cage's speed relative to the outer ring, and the
+        balls' spin with it, fall short of pure rolling (real bearings: 0.01–0.02). It moves
+        FTF, BPFO, BPFI and BSF (as :func:`rotorlab.simulate_bearing`'s ``slip`` does).
     """
     if not isinstance(bearing, BallBearing):
         raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
@@ -159,10 +164,13 @@ def bearing_frequencies(
     alpha = bearing.contact_angle if contact_angle is None else v.in_range(
         "contact_angle", contact_angle, 0.0, math.pi / 2, "rad", high_open=True
     )
+    lag = v.in_range("slip", slip, 0.0, 0.5, high_open=True)
     gamma = bearing.ball_diameter * math.cos(alpha) / bearing.pitch_diameter
     fi, fo = wi / (2.0 * math.pi), wo / (2.0 * math.pi)
-    cage = 0.5 * (fi * (1.0 - gamma) + fo * (1.0 + gamma))
-    spin = bearing.pitch_diameter / (2.0 * bearing.ball_diameter) * (1.0 - gamma**2) * (fo - fi)
+    # pure rolling: f_c − f_o = (f_i − f_o)(1 − γ)/2; slip shortens it and the spin alike
+    cage = fo + (1.0 - lag) * 0.5 * (fi - fo) * (1.0 - gamma)
+    spin = (1.0 - lag) * bearing.pitch_diameter / (2.0 * bearing.ball_diameter) * (
+        1.0 - gamma**2) * (fo - fi)
     return BearingFrequencies(
         inner_hz=_as_freq(fi),
         outer_hz=_as_freq(fo),

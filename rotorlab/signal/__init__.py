@@ -5,6 +5,7 @@ Signals are arrays (n_t,) or (n_channels, n_t) — time last — sampled at ``fs
 frequencies are in Hz; amplitude spectra are single-sided 0-peak.
 """
 
+from .._dsp import anti_alias_decimate
 from .envelope import (
     BandSelection,
     EnvelopeSpectrum,
@@ -42,6 +43,7 @@ __all__ = [
     "STFTCampbell",
     "SpectralKurtosis",
     "Spectrum",
+    "anti_alias_decimate",
     "envelope_spectrum",
     "fault_markers",
     "match_peaks",

@@ -9,8 +9,8 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-import scipy.signal as sps
 
+from .._dsp import anti_alias_decimate
 from ..bearing.kinematics import BearingFrequencies
 from .envelope import EnvelopeSpectrum, envelope_spectrum
 from .markers import FaultMarkers, PeakMatches, fault_markers, match_peaks
@@ -91,20 +91,6 @@ def envelope_max_frequency(freqs: BearingFrequencies) -> float:
 
 def _family(defect: str) -> str:
     return "outer" if defect == "none" else defect
-
-
-def anti_alias_decimate(x: np.ndarray, q: int) -> np.ndarray:
-    """Keep every ``q``-th sample of ``x`` after a zero-phase FIR low-pass at 0.8 × the new
-    Nyquist frequency (Hamming window, 40·q + 1 taps, applied forward and backward): what a
-    data-acquisition system's anti-aliasing filter does. The output has ⌈n/q⌉ samples,
-    ``x[::q]``'s instants. ``q = 1`` returns ``x`` unchanged."""
-    if isinstance(q, bool) or not float(q).is_integer() or q < 1:
-        raise ValueError(f"decimate={q!r}: it must be an integer >= 1")
-    q = int(q)
-    if q == 1:
-        return x
-    taps = sps.firwin(40 * q + 1, 0.8 / q)
-    return sps.filtfilt(taps, [1.0], x)[::q]
 
 
 def defect_spectra(sim, defect: str, *, band=None, healthy=None, channel: int = 1,

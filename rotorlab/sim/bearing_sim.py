@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _validate as v
+from .._dsp import anti_alias_decimate
 from ..bearing.geometry import BallBearing
 from ..bearing.kinematics import BearingFrequencies, bearing_frequencies
 from ..bearing.load import load_distribution
@@ -36,8 +37,8 @@ class BearingSimulation:
     time (n_t,) s; displacement, velocity, acceleration (2, n_t) of the journal in x, y
     (m, m/s, m/s²); housing_displacement, housing_acceleration (2, n_t) or None;
     ball_forces (Z, n_t) N; shaft_angle and cage_angle (n_t,) rad; fs (Hz); frequencies —
-    the kinematic frequencies at the mean speed; stats — integrator counters;
-    elapsed — wall time of the integration (s)."""
+    the kinematic frequencies at the mean speed, with the simulation's slip; stats —
+    integrator counters; elapsed — wall time of the integration (s)."""
 
     time: np.ndarray
     displacement: np.ndarray
@@ -92,6 +93,7 @@ def simulate_bearing(
     resolution: float | None = None,
     cage_angle: float = 0.0,
     initial_velocity=(0.0, 0.0),
+    oversample: int = 1,
 ) -> BearingSimulation:
     """Simulate ``bearing`` (outer ring fixed) carrying a journal of ``journal_mass`` (kg).
 
@@ -107,6 +109,12 @@ def simulate_bearing(
     max_frequency, resolution : Hz you intend to analyse; they are checked against fs/2 and
     1/duration. The journal starts at its static equilibrium, moving at
     ``initial_velocity`` (m/s, x and y) — a kick for free-vibration studies.
+    oversample : integrate and sample at ``oversample × fs``, then low-pass the
+    displacements, velocities and accelerations at 0.8 × fs/2 and keep every
+    ``oversample``-th sample (:func:`rotorlab.signal.anti_alias_decimate`), as an
+    acquisition system's anti-aliasing filter does. Without it the signals are the state at
+    the sample instants, and the content of sharp impacts above fs/2 folds back below it.
+    Ball forces, shaft and cage angles stay point samples. Default 1 (no filter).
     """
     if not isinstance(bearing, BallBearing):
         raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
@@ -133,6 +141,10 @@ def simulate_bearing(
     n_t = int(round(duration * fs)) + 1
     if n_t < 2:
         raise ValueError(f"duration={duration:.6g} s at fs={fs:.6g} Hz gives fewer than 2 samples")
+    over = v.integer("oversample", oversample, 1, 64)
+    fs_out = fs
+    fs = fs * over
+    n_t = (n_t - 1) * over + 1
     force = load * np.array([math.cos(theta), math.sin(theta)])
     p = pack_params(bearing, journal_mass=journal_mass, journal_damping=journal_damping,
                     journal_stiffness=journal_stiffness, contact_damping=contact_damping,
@@ -180,6 +192,12 @@ def simulate_bearing(
     if not np.all(np.isfinite(states)):
         raise ValueError("the integration diverged (non-finite state): the time step is too "
                          "large for the contact stiffness; give more substeps or use dopri5")
+    if over > 1:
+        t_out = t_out[::over]
+        states = np.concatenate([anti_alias_decimate(states[:8], over), states[8:, ::over]])
+        accel = anti_alias_decimate(accel, over)
+        forces = forces[:, ::over]
+        fs = fs_out
     mean_speed = float(np.mean(profile.speed(t_out)))
     with_housing = housing is not None
     return BearingSimulation(
@@ -193,7 +211,7 @@ def simulate_bearing(
         shaft_angle=states[8],
         cage_angle=cage_angle + p[kern.P_KCAGE] * states[8],
         fs=fs,
-        frequencies=bearing_frequencies(bearing, mean_speed),
+        frequencies=bearing_frequencies(bearing, mean_speed, slip=slip),
         method=method,
         stats=stats,
         elapsed=elapsed,

@@ -1,0 +1,33 @@
+"""Signal-processing pieces that more than one layer needs (the time simulation and the
+signal layer): kept here, below both, so that each exists once."""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.signal as sps
+
+
+def anti_alias_decimate(x: np.ndarray, q: int, axis: int = -1) -> np.ndarray:
+    """Keep every ``q``-th sample of ``x`` along ``axis`` after a zero-phase FIR low-pass at
+    0.8 × the new Nyquist frequency (Hamming window, 40·q + 1 taps, applied forward and
+    backward, i.e. |H|²): what a data-acquisition system's anti-aliasing filter does. The
+    ends are extended by odd reflection over 3 filter lengths, as scipy's ``filtfilt`` does.
+    The forward–backward pair is applied as one FFT convolution. The output has ⌈n/q⌉
+    samples along ``axis``, at ``x[::q]``'s instants. ``q = 1`` returns ``x`` unchanged."""
+    if isinstance(q, bool) or not float(q).is_integer() or q < 1:
+        raise ValueError(f"decimate={q!r}: it must be an integer >= 1")
+    q = int(q)
+    if q == 1:
+        return x
+    x = np.moveaxis(np.asarray(x, dtype=float), axis, -1)
+    taps = sps.firwin(40 * q + 1, 0.8 / q)
+    both_ways = np.convolve(taps, taps[::-1])  # forward then backward: zero phase, |H|²
+    pad = min(3 * taps.size, x.shape[-1] - 1)
+    if pad < 1:
+        raise ValueError(f"{x.shape[-1]} samples are too few to decimate by {q}")
+    head = 2.0 * x[..., :1] - x[..., pad:0:-1]
+    tail = 2.0 * x[..., -1:] - x[..., -2:-pad - 2:-1]
+    extended = np.concatenate([head, x, tail], axis=-1)
+    kernel = both_ways.reshape((1,) * (x.ndim - 1) + (-1,))
+    y = sps.oaconvolve(extended, kernel, mode="same", axes=-1)[..., pad:pad + x.shape[-1]]
+    return np.moveaxis(y[..., ::q], -1, axis)
