@@ -99,22 +99,26 @@ THESIS_FREQUENCIES = {
 
 #: Dimensions the thesis text does not give (they are only in its missing figures), chosen
 #: here and written down. The shaft (Ø30 mm, a Ø35 mm rabbet beside the first bearing) runs
-#: from the pulley end (z = 0) through bearing A (z = 100 mm) and bearing B (200 mm) to the
+#: from the pulley end (z = 0) through bearing A (z = 60 mm) and bearing B (160 mm) to the
 #: disc at its free end. The span, the overhang and the disc thickness were chosen so that
 #: rotorlab's cylindrical- and spherical-joint models land within 3 % of the thesis's own
 #: primitive-joint predictions (Table 4.9); the disc diameter (250 mm) is the smallest that
-#: holds the 12 holes of Ø12 mm on a 100 mm radius with a rim; the pulley (Ø300 mm) is a
-#: webbed cast pulley of 3.5 kg; the housings (SKF SNL 206) weigh 1.4 kg above their bolts.
+#: holds the 12 holes of Ø12 mm on a 100 mm radius with a rim. The pulley (Ø300 mm) is taken
+#: as a light-alloy V-belt pulley of 2.0 kg (radius of gyration 87 mm) whose hub sits 60 mm
+#: from bearing A: with a 3.5 kg cast-iron pulley 100 mm out, no housing, belt or bushing
+#: stiffness brings the second horizontal bending mode within 4 % of the measured 169 Hz
+#: (the pulley's overhang sets that mode). The housings (SKF SNL 206) weigh 1.4 kg above
+#: their bolts.
 RIG_DIMENSIONS = dict(
-    lead=0.100,          # pulley end to bearing A, m
+    lead=0.060,          # pulley end to bearing A, m
     span=0.100,          # bearing A to bearing B, m
     overhang=0.2343,     # bearing B to the disc, m
     rabbet=0.020,        # length of the Ø35 mm shoulder beside bearing A, m
     disc_diameter=0.250,
     disc_width=0.0566,
     hole_radius=0.100,   # unbalance holes on this radius, m
-    pulley_mass=3.5,     # kg
-    pulley_polar_inertia=0.030,  # kg·m² (rim of ~Ø280 mm carries most of it)
+    pulley_mass=2.0,     # kg
+    pulley_polar_inertia=0.015,  # kg·m²
     housing_mass=1.4,    # kg
 )
 

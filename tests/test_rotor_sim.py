@@ -1,4 +1,4 @@
-"""Run-up simulation of the rig on nonlinear ball bearings (issue 5, in progress)."""
+"""Run-up simulation of the rig on nonlinear ball bearings (issue 5)."""
 
 import math
 
@@ -44,10 +44,13 @@ def test_static_start_is_in_equilibrium(rig):
     # at rest nothing moves: the start is the static equilibrium (forces constant to 1e-6)
     f = sim.bearing_forces
     assert np.abs(f - f[:, :, :1]).max() < 1e-6 * np.abs(f[:, :, 0]).max()
-    # the bearings and the belt carry the weight of the rotor (shaft, disc, pulley)
+    # the bearings and the belt carry the weight of the rotor (shaft, disc, pulley). The belt
+    # force comes from the pulley's displacement recovered from the reduced coordinates; the
+    # pulley is an interior node, whose static deflection under the distributed weight the
+    # truncated fixed-interface modes carry to 4e-5 of the weight (measured): 1e-4
     belt = [s for s in rotor.supports if isinstance(s, rl.Belt)][0]
     belt_force = -belt.stiffness * sim.displacement(belt.node)[1][0]
-    assert f[:, 1, 0].sum() + belt_force == pytest.approx(rotor.mass * 9.80665, rel=1e-6)
+    assert f[:, 1, 0].sum() + belt_force == pytest.approx(rotor.mass * 9.80665, rel=1e-4)
 
 
 def test_one_x_response_scales_with_the_unbalance(rig):
