@@ -128,6 +128,14 @@ RIG_DIMENSIONS = dict(
 RIG_PARAMETERS = dict(housing_kx=2.0e7, housing_ky=6.0e7, belt_stiffness=2.0e5,
                       tilt_stiffness=2.0e3)
 
+#: The improved model's parameters after updating against the measured frequencies
+#: (:func:`fit_thesis_rig` from RIG_PARAMETERS, rounded to two digits): within 1 % of thesis
+#: Table 6.1 on all five modes. The horizontal housing ends on its upper bound: next to the
+#: bearing's own horizontal stiffness (~1e7 N/m under gravity with C3 clearance) it is rigid,
+#: and the frequencies no longer tell its value. The run-up simulation uses these.
+RIG_FITTED = dict(housing_kx=1.0e9, housing_ky=6.5e7, belt_stiffness=3.8e6,
+                  tilt_stiffness=2.4e4)
+
 RIG_VARIANTS = ("cylindrical", "spherical", "ball-bearing", "improved")
 
 
@@ -234,7 +242,9 @@ def fit_thesis_rig(measured=None, initial=None, bounds=None):
 def thesis_rig_for_simulation(**parameters):
     """The improved rig for :func:`rotorlab.sim.simulate_rotor`: the rotor with its two 6206
     :class:`BallBearingSupport` bearings (static loads set), the pulley and the belt, and the
-    {node: HousingModel} of the two SNL 206 housings. Returns (rotor, housings, nodes)."""
+    {node: HousingModel} of the two SNL 206 housings. Returns (rotor, housings, nodes).
+    The parameters default to the updated ones, :data:`RIG_FITTED`."""
+    parameters = {**RIG_FITTED, **parameters}
     from .linear import linearise_ball_bearings
     from .rotor import Belt
     from .rotor.supports import BallBearingSupport, Housing
@@ -269,3 +279,18 @@ def rig_unbalance(mass: float, nodes: dict | None = None, phase: float = 0.0):
                          f"({disc.mass:.3g} kg)")
     node = (nodes or {"disc": 20})["disc"]
     return (node, mass * RIG_DIMENSIONS["hole_radius"], phase)
+
+
+#: The belt ratio of the rig's drive: a Ø300 mm pulley driven by the Ø27.3 mm motor shaft
+#: (thesis §5: "about 11.0"; the 11× order of its measured spectra).
+RIG_BELT_RATIO = 300.0 / 27.3
+
+
+def rig_motor(force: float = 20.0, speed: float = 1200.0 * 2 * 3.141592653589793 / 60.0):
+    """The drive motor as a :class:`rotorlab.sim.MotorExcitation` on the rig's pulley: a
+    vertical (belt-direction) force at the belt ratio (≈ 11×) of the shaft speed, ``force``
+    N at the shaft speed ``speed`` rad/s (default 20 N at 1200 rpm, an assumption — the
+    thesis does not measure it), growing with the square of the speed."""
+    from .sim.rotor_sim import MotorExcitation
+
+    return MotorExcitation(0, force, speed, order=RIG_BELT_RATIO)

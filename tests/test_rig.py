@@ -68,6 +68,14 @@ def test_improved_model_fit_lands_within_a_few_percent_of_the_measurements(fit):
                                fit.frequencies_hz, rtol=1e-12)
 
 
+def test_rig_fitted_is_the_fit_rounded(fit):
+    # RIG_FITTED is the fit rounded to two digits (5 %), and as good: within 1 %
+    for name, value in examples.RIG_FITTED.items():
+        assert value == pytest.approx(fit.parameters[name], rel=0.05), name
+    np.testing.assert_allclose(examples.thesis_rig_frequencies("improved", **examples.RIG_FITTED),
+                               examples.THESIS_FREQUENCIES["measured"], rtol=0.01)
+
+
 def test_fitted_parameters_stay_inside_their_bounds(fit):
     for name, value in fit.parameters.items():
         low, high = examples.RIG_BOUNDS[name]

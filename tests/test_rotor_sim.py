@@ -70,6 +70,34 @@ def test_one_x_response_scales_with_the_unbalance(rig):
     np.testing.assert_allclose(amps[1] / amps[0], 0.066 / 0.030, rtol=0.02)
 
 
+def test_motor_excitation_appears_at_the_belt_ratio_along_the_belt(rig):
+    # the motor's order force acts vertically at the pulley at 10.99× the shaft speed
+    # (thesis §5, belt ratio 300/27.3): at 600 rpm (10 Hz) a line at 109.9 Hz in the
+    # housing acceleration (0.5 Hz bins) far above the level there without the motor (the
+    # ball passes' broadband response; measured ×33 with 100 N at 1200 rpm, i.e. 25 N at
+    # 600 rpm; test ×10), stronger vertically, along the belt, than horizontally (the rotor
+    # couples the directions a little; measured 0.1, test 0.35)
+    rotor, housings, nodes = rig
+    motor = examples.rig_motor(force=100.0)
+    line = 10.0 * examples.RIG_BELT_RATIO
+    levels = []
+    for m in (None, motor):
+        sim = simulate_rotor(rotor, rl.rpm(600.0), 2.0, fs=2000.0, housings=housings, motor=m)
+        a = sim.housing_acceleration[1]  # bearing B, (x, y)
+        a = a[:, 1000:] - a[:, 1000:].mean(axis=1, keepdims=True)
+        spec = np.abs(np.fft.rfft(a * np.hanning(a.shape[1]), axis=1))
+        f = np.fft.rfftfreq(a.shape[1], 1 / sim.fs)
+        near = np.abs(f - line) <= 1.0
+        levels.append(spec[:, near].max(axis=1))
+    (_, y_without), (x_with, y_with) = levels
+    assert y_with > 10 * y_without
+    assert x_with < 0.35 * y_with
+    with pytest.raises(ValueError, match="too low for the motor's order"):
+        simulate_rotor(rotor, rl.rpm(1200.0), 0.1, fs=400.0, housings=housings, motor=motor)
+    with pytest.raises(TypeError, match="motor must be a MotorExcitation"):
+        simulate_rotor(rotor, rl.rpm(600.0), 0.1, housings=housings, motor=(0, 1.0))
+
+
 def test_bad_input(rig):
     rotor, housings, nodes = rig
     with pytest.raises(ValueError, match="lighter than the disc"):

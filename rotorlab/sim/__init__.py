@@ -9,13 +9,20 @@ from .bearing_sim import (
 from .defects import Spall, Waviness
 from .pack import HousingModel
 from .profiles import SpeedProfile, constant, runup
-from .rotor_sim import ReducedRotor, RotorSimulation, craig_bampton, simulate_rotor
+from .rotor_sim import (
+    MotorExcitation,
+    ReducedRotor,
+    RotorSimulation,
+    craig_bampton,
+    simulate_rotor,
+)
 
 __all__ = [
     "DEFAULT_CONTACT_DAMPING",
     "THESIS_CONTACT_DAMPING",
     "BearingSimulation",
     "HousingModel",
+    "MotorExcitation",
     "ReducedRotor",
     "RotorSimulation",
     "Spall",

@@ -464,11 +464,15 @@ def integrate_dopri5(s0, t_out, rtol, atol, h_min, p, tp, wp, dfx, wav, states, 
 
 @njit(cache=True, error_model="numpy")
 def rotor_rhs(t, s, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx, ds, fb, work, q, wav):
-    """Derivative of the reduced rotor on its bearings. ``unb`` rows: [me, phase, then the
-    reduced force shapes of a unit x force and a unit y force at the unbalance node]
-    (length 2 + 2n). ``dfx`` (n_b, m, 4) holds each bearing's spalls (rows of zero width pad
-    it). ``fb`` (n_b, 2) receives the bearing forces on the shaft; ``work`` (n,) and ``q``
-    (largest Z,) are scratch; ``wav`` an empty (0, 4) waviness table."""
+    """Derivative of the reduced rotor on its bearings. ``unb`` rows (length 6 + 2n), one
+    per rotating or order force: [me (kg·m), phase (rad), order k, directional (0 or 1),
+    cos α, sin α, then the reduced force shapes of a unit x force and a unit y force at its
+    node]. A row turns at k times the shaft angle with the force of an unbalance me at
+    that speed, me·(kω)²; a directional row (a motor's pull through the belt) acts along α
+    only, with the x component of that rotating force. ``dfx`` (n_b, m, 4) holds each
+    bearing's spalls (rows of zero width pad it). ``fb`` (n_b, 2) receives the bearing
+    forces on the shaft; ``work`` (n,) and ``q`` (largest Z,) are scratch; ``wav`` an empty
+    (0, 4) waviness table."""
     n = kr.shape[0]
     n_b = bp.shape[0]
     w, wdot = speed_at(t, tp, wp)
@@ -480,12 +484,14 @@ def rotor_rhs(t, s, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx, ds, fb, work, q,
             acc -= kr[i, m] * s[m] + (cr[i, m] + w * gr[i, m]) * s[n + m]
         work[i] = acc
     for u in range(unb.shape[0]):
-        me = unb[u, 0]
-        ang = theta + unb[u, 1]
-        fx = me * (w * w * math.cos(ang) + wdot * math.sin(ang))
-        fy = me * (w * w * math.sin(ang) - wdot * math.cos(ang))
+        order = unb[u, 2]
+        fx, fy = unbalance_force(unb[u, 0], order * theta + unb[u, 1], order * w,
+                                 order * wdot)
+        if unb[u, 3] != 0.0:
+            fy = fx * unb[u, 5]
+            fx = fx * unb[u, 4]
         for i in range(n):
-            work[i] += fx * unb[u, 2 + i] + fy * unb[u, 2 + n + i]
+            work[i] += fx * unb[u, 6 + i] + fy * unb[u, 6 + n + i]
     h0 = 2 * n
     for b in range(n_b):
         hx = s[h0 + 4 * b]

@@ -91,6 +91,35 @@ def craig_bampton(rotor: Rotor, bearing_nodes, cutoff_hz: float = 1500.0) -> Red
 
 
 @dataclass(frozen=True)
+class MotorExcitation:
+    """The drive motor felt through the belt: a force along the belt (angle ``angle`` rad
+    from +x; π/2 = vertical) at shaft ``node``, at ``order`` times the shaft speed (the belt
+    ratio; the thesis's motor turns 11.0 times faster than the rig, hence the 11× order in
+    its measured spectra), of ``force`` N (0-peak) at the shaft speed ``speed`` rad/s and
+    growing with the square of the speed like the motor rotor's own unbalance."""
+
+    node: int
+    force: float
+    speed: float
+    order: float = 11.0
+    angle: float = 0.5 * math.pi
+    phase: float = 0.0
+
+    def __post_init__(self):
+        v.integer("node", self.node, 0, None)
+        v.positive("force", self.force, "N")
+        v.positive("speed", self.speed, "rad/s")
+        v.positive("order", self.order)
+        v.real("angle", self.angle, "rad")
+        v.real("phase", self.phase, "rad")
+
+    @property
+    def mass_radius(self) -> float:
+        """The equivalent unbalance me (kg·m) at ``order``: force / (order·speed)²."""
+        return self.force / (self.order * self.speed) ** 2
+
+
+@dataclass(frozen=True)
 class RotorSimulation:
     """Result of :func:`simulate_rotor` (time last).
 
@@ -129,6 +158,7 @@ def simulate_rotor(
     cutoff_hz: float = 1500.0,
     substeps: int | None = None,
     max_order: float | None = None,
+    motor: MotorExcitation | None = None,
 ) -> RotorSimulation:
     """Simulate ``rotor`` on its :class:`BallBearingSupport` bearings (nonlinear Hertz
     contacts with clearance), driven through the speed ``profile`` (a SpeedProfile or a
@@ -137,7 +167,8 @@ def simulate_rotor(
 
     unbalance : (node, mass × radius kg·m, phase) tuples; housings : {node: HousingModel}
     under the bearings; defects : {node: [Spall, ...]}; max_order : the highest order you
-    will analyse, checked against fs/2 at the top speed. Other supports of the rotor (belt,
+    will analyse, checked against fs/2 at the top speed; motor : a
+    :class:`MotorExcitation` (the belt-driven motor's order force), or None. Other supports of the rotor (belt,
     linear bearings, joints) stay linear. The rotor starts at its static equilibrium."""
     if not isinstance(rotor, Rotor):
         raise TypeError(f"rotor must be a Rotor, got {type(rotor).__name__}")
@@ -167,12 +198,28 @@ def simulate_rotor(
         if not 0 <= u.node < rotor.n_nodes:
             raise ValueError(f"unbalance[{i}].node={u.node}: the shaft has nodes 0 … "
                              f"{rotor.n_nodes - 1}")
+    if motor is not None:
+        if not isinstance(motor, MotorExcitation):
+            raise TypeError(f"motor must be a MotorExcitation, got {type(motor).__name__}")
+        if not 0 <= motor.node < rotor.n_nodes:
+            raise ValueError(f"motor.node={motor.node}: the shaft has nodes 0 … "
+                             f"{rotor.n_nodes - 1}")
+        top = motor.order * prof.max_speed / (2 * math.pi)
+        if top >= fs / 2:
+            raise ValueError(f"fs={fs:.6g} Hz is too low for the motor's order {motor.order:g}: "
+                             f"it reaches {top:.6g} Hz ≥ fs/2 at the top speed")
     housings = dict(housings or {})
     defects = dict(defects or {})
     linear = rotor.with_supports([s for s in rotor.supports
                                   if not isinstance(s, BallBearingSupport)])
     nodes = tuple(s.node for s in ball)
-    red = craig_bampton(linear, nodes, cutoff_hz)
+    # the nodes of the other springs to ground (belt, linear bearings, housings) are kept
+    # physical too, after the ball-bearing nodes: then a rigid translation of the rotor lies
+    # in the reduced basis, and the reduced statics balance the forces exactly
+    free = set(linear.assembled.free)
+    extra = sorted({s.node for s in linear.supports if isinstance(getattr(s, "node", None), int)
+                    and 4 * s.node in free and 4 * s.node + 1 in free} - set(nodes))
+    red = craig_bampton(linear, nodes + tuple(extra), cutoff_hz)
     n = red.K.shape[0]
     bp = np.zeros((len(ball), kern.N_PARAMS + 2 * max(s.bearing.n_balls for s in ball)))
     per_bearing = []
@@ -191,11 +238,16 @@ def simulate_rotor(
     dfx = np.zeros((len(ball), max(1, max(len(d) for d in per_bearing)), 4))
     for b, d in enumerate(per_bearing):
         dfx[b, : len(d)] = d
-    unb = np.zeros((len(items), 2 + 2 * n))
-    for i, u in enumerate(items):
-        unb[i, 0], unb[i, 1] = u.magnitude, u.phase
-        unb[i, 2 : 2 + n] = red.shape(u.node, "x")
-        unb[i, 2 + n :] = red.shape(u.node, "y")
+    # rows [me, phase, order, directional, cos α, sin α, x shape, y shape] (see rotor_rhs)
+    rows = [(u.magnitude, u.phase, 1.0, 0.0, 1.0, 0.0, u.node) for u in items]
+    if motor is not None:
+        rows.append((motor.mass_radius, motor.phase, motor.order, 1.0, math.cos(motor.angle),
+                     math.sin(motor.angle), motor.node))
+    unb = np.zeros((len(rows), 6 + 2 * n))
+    for i, (*head, node) in enumerate(rows):
+        unb[i, :6] = head
+        unb[i, 6 : 6 + n] = red.shape(node, "x")
+        unb[i, 6 + n :] = red.shape(node, "y")
     minv = np.linalg.inv(red.M)
     s0 = _static_state(red, ball, bp, housings)
     t_out = np.arange(int(round(duration * fs)) + 1) / fs
