@@ -76,7 +76,7 @@ def test_motor_excitation_appears_at_the_belt_ratio_along_the_belt(rig):
     # housing acceleration (0.5 Hz bins) far above the level there without the motor (the
     # ball passes' broadband response; measured ×33 with 100 N at 1200 rpm, i.e. 25 N at
     # 600 rpm; test ×10), stronger vertically, along the belt, than horizontally (the rotor
-    # couples the directions a little; measured 0.1, test 0.35)
+    # couples the directions a little; measured 0.02, test 0.35)
     rotor, housings, nodes = rig
     motor = examples.rig_motor(force=100.0)
     line = 10.0 * examples.RIG_BELT_RATIO
