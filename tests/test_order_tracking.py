@@ -268,6 +268,21 @@ def test_stft_ridge_of_a_chirp_follows_its_instantaneous_frequency():
     assert np.allclose(by_speed.frequency_hz, r.frequency_hz)
 
 
+def test_stft_ridge_on_the_flank_of_a_stronger_line_reads_its_bin_not_an_extrapolation():
+    # a 100 Hz line on a bin (1 Hz bins, Hann) searched for at 101 Hz ± 0.5 Hz: the band
+    # holds only the flank bin, between the line (stronger) and the window's zero at 102 Hz.
+    # The log-parabola through these three would put its vertex outside the band and read
+    # 64 times the line's amplitude (a regression, found on a simulated run-up); the ridge
+    # must read the bin itself, never more than the spectrum holds
+    fs = 1000.0
+    t = np.arange(4000) / fs
+    st = rs.stft_campbell(np.sin(2 * np.pi * 100.0 * t), fs, np.full(t.size, 10.0),
+                          nperseg=1000)
+    r = st.ridge(track_hz=101.0, tolerance_hz=0.5)
+    assert np.all(r.amplitude <= st.amplitude.max())
+    np.testing.assert_allclose(r.frequency_hz, 101.0)
+
+
 def test_stft_ridge_is_invalid_where_the_order_line_leaves_the_diagram():
     c = rs.stft_campbell(run_up(), FS, SPEED, nperseg=1024, max_frequency=50.0)
     r = c.ridge(3.5, tolerance_hz=3.0)  # 3.5 × f_r passes 50 Hz when f_r = 14.3 Hz

@@ -182,8 +182,11 @@ class STFTCampbell:
 
 
 def _refine_peak(amplitude: np.ndarray, peak: np.ndarray, f: np.ndarray):
-    """Vertex of the parabola through ln(amplitude) at bins peak−1, peak, peak+1 (peak bin
-    itself at the ends of the frequency axis): frequency (Hz) and amplitude."""
+    """Vertex of the parabola through ln(amplitude) at bins peak−1, peak, peak+1: frequency
+    (Hz) and amplitude. Only where the peak bin is a local maximum (then the vertex lies
+    within half a bin); elsewhere — the ends of the frequency axis, or a search band whose
+    strongest bin sits on the flank of a stronger line outside it, where the parabola's
+    vertex would be extrapolated far away — the peak bin itself."""
     n_f = f.size
     inner = (peak > 0) & (peak < n_f - 1)
     k = np.clip(peak, 1, n_f - 2) if n_f >= 3 else peak
@@ -195,7 +198,7 @@ def _refine_peak(amplitude: np.ndarray, peak: np.ndarray, f: np.ndarray):
 
     lo, mid, hi = at(-1), at(0), at(1)
     curvature = lo - 2.0 * mid + hi
-    ok = inner & (curvature < 0.0)
+    ok = inner & (curvature < 0.0) & (mid >= lo) & (mid >= hi)
     delta = np.where(ok, 0.5 * (lo - hi) / np.where(ok, curvature, -1.0), 0.0)
     log_peak = np.where(ok, mid - 0.25 * (lo - hi) * delta, 0.0)
     df = f[1] - f[0] if n_f > 1 else 0.0
