@@ -98,6 +98,33 @@ def test_motor_excitation_appears_at_the_belt_ratio_along_the_belt(rig):
         simulate_rotor(rotor, rl.rpm(600.0), 0.1, housings=housings, motor=(0, 1.0))
 
 
+def test_stft_order_ridge_peaks_where_the_linear_campbell_diagram_puts_the_criticals(rig):
+    # A slow run-up with a 1 g unbalance (2–5 N at the criticals, against ~250 N of weight:
+    # the bearings stay near their static operating point) through the first bending modes.
+    # The 1× ridge of the STFT Campbell diagram of the disc's motion has its two resonance
+    # peaks where 1× crosses the linear model's first bending branches (rotorlab.campbell of
+    # the same rig with the bearings linearised): 1570 rpm (mostly horizontal) and 1963 rpm
+    # (vertical); both show in both directions. Measured: 1540–1550 and 1900 rpm (−1.3 to
+    # −1.9 % and −3.2 %: the time-varying stiffness of the clearance bearings averages a
+    # little softer than their cage-averaged tangent stiffness; the sweep, 100 rpm/s,
+    # delays a peak by less than a segment step); 5 %.
+    import scipy.signal as sps
+
+    rotor, housings, nodes = rig
+    linear, _, _ = examples.thesis_rig("improved", **examples.RIG_FITTED)
+    lin = rl.campbell(linear, np.linspace(rl.rpm(1000.0), rl.rpm(2400.0), 15), n_modes=4)
+    first = np.sort([c.speed for c in lin.critical_speeds if c.order == 1.0])[:2]
+    sim = simulate_rotor(rotor, rl.sim.runup(rl.rpm(1200.0), rl.rpm(2200.0), 10.0), fs=500.0,
+                         housings=housings, unbalance=[examples.rig_unbalance(0.001, nodes)])
+    for direction in (0, 1):
+        x = sim.displacement(nodes["disc"])[direction]
+        st = rl.signal.stft_campbell(x, sim.fs, sim.speed, nperseg=500, noverlap=450)
+        ridge = st.ridge(order=1.0)
+        peaks, props = sps.find_peaks(ridge.amplitude, prominence=0.0)
+        two = np.sort(ridge.speeds[peaks[np.argsort(props["prominences"])[-2:]]])
+        np.testing.assert_allclose(two, first, rtol=0.05, err_msg=f"direction {direction}")
+
+
 def test_bad_input(rig):
     rotor, housings, nodes = rig
     with pytest.raises(ValueError, match="lighter than the disc"):

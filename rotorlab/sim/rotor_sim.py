@@ -20,7 +20,7 @@ from .. import _validate as v
 from ..bearing.load import contact_forces
 from ..rotor.components import Unbalance
 from ..rotor.model import GRAVITY, Rotor
-from ..rotor.supports import BallBearingSupport
+from ..rotor.supports import BallBearingSupport, LinearBearing
 from . import _kernels as kern
 from .pack import HousingModel, pack_defects, pack_params
 from .profiles import SpeedProfile, constant
@@ -168,8 +168,9 @@ def simulate_rotor(
     unbalance : (node, mass × radius kg·m, phase) tuples; housings : {node: HousingModel}
     under the bearings; defects : {node: [Spall, ...]}; max_order : the highest order you
     will analyse, checked against fs/2 at the top speed; motor : a
-    :class:`MotorExcitation` (the belt-driven motor's order force), or None. Other supports of the rotor (belt,
-    linear bearings, joints) stay linear. The rotor starts at its static equilibrium."""
+    :class:`MotorExcitation` (the belt-driven motor's order force), or None. Other supports
+    of the rotor (belt, linear bearings, joints) stay linear, and so does each ball bearing's
+    tilt bushing. The rotor starts at its static equilibrium."""
     if not isinstance(rotor, Rotor):
         raise TypeError(f"rotor must be a Rotor, got {type(rotor).__name__}")
     prof = profile if isinstance(profile, SpeedProfile) else constant(
@@ -210,8 +211,12 @@ def simulate_rotor(
                              f"it reaches {top:.6g} Hz ≥ fs/2 at the top speed")
     housings = dict(housings or {})
     defects = dict(defects or {})
-    linear = rotor.with_supports([s for s in rotor.supports
-                                  if not isinstance(s, BallBearingSupport)])
+    # the ball contacts are simulated; each bearing's tilt bushing (a rotational spring the
+    # contacts do not give) stays in the linear part
+    linear = rotor.with_supports(
+        [LinearBearing(s.node, 0.0, 0.0, tilt_stiffness=s.tilt_stiffness,
+                       tilt_damping=s.tilt_damping, name=f"tilt bushing at node {s.node}")
+         if isinstance(s, BallBearingSupport) else s for s in rotor.supports])
     nodes = tuple(s.node for s in ball)
     # the nodes of the other springs to ground (belt, linear bearings, housings) are kept
     # physical too, after the ball-bearing nodes: then a rigid translation of the rotor lies
