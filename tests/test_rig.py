@@ -85,3 +85,19 @@ def test_fitted_parameters_stay_inside_their_bounds(fit):
     names = list(fit.parameters)
     for name in fit.at_bound:
         assert np.abs(fit.sensitivity[:, names.index(name)]).max() < 0.01, name
+
+
+def test_rig_campbell_first_bending_hardly_moves_second_bending_splits():
+    # thesis §6 (Fig. 6.8): over 0–1200 rpm the first bending pair of the updated rig moves
+    # by under 3 % (measured 2.5 % at most: the disc's gyroscopic moment is small at these
+    # frequencies), the second pair, dominated by the disc's tilt, splits: its gap grows
+    # from 8.2 Hz to 33.6 Hz (measured), i.e. more than threefold
+    import rotorlab as rl
+
+    rotor, _, _ = examples.thesis_rig("improved", **examples.RIG_FITTED)
+    camp = rl.campbell(rotor, np.linspace(0.0, rl.rpm(1200.0), 13), n_modes=4)
+    f = camp.frequencies_hz
+    assert np.all(np.abs(f[:, :2] / f[0, :2] - 1.0) < 0.03)
+    gap = f[:, 3] - f[:, 2]
+    assert gap[-1] > 3.0 * gap[0]
+    assert np.all(np.diff(gap) > 0)  # the split widens steadily with speed
