@@ -108,7 +108,11 @@ THESIS_FREQUENCIES = {
 #: from bearing A: with a 3.5 kg cast-iron pulley 100 mm out, no housing, belt or bushing
 #: stiffness brings the second horizontal bending mode within 4 % of the measured 169 Hz
 #: (the pulley's overhang sets that mode). The housings (SKF SNL 206) weigh 1.4 kg above
-#: their bolts.
+#: their bolts. The belt pulls the pulley down towards the motor with 300 N: two strands at a
+#: static tension of 150 N, the usual order for one V-belt of this size (the thesis sets the
+#: tension with its motor's coaster mechanism but gives no value). Without a pull the
+#: overhung disc levers the pulley end up against the belt spring, and bearing A floats in
+#: its clearance, unloaded: no stiffness to linearise and a rattling run-up.
 RIG_DIMENSIONS = dict(
     lead=0.060,          # pulley end to bearing A, m
     span=0.100,          # bearing A to bearing B, m
@@ -120,6 +124,7 @@ RIG_DIMENSIONS = dict(
     pulley_mass=2.0,     # kg
     pulley_polar_inertia=0.015,  # kg·m²
     housing_mass=1.4,    # kg
+    belt_pull=300.0,     # N, static pull of the belt on the pulley, downwards
 )
 
 #: Parameters of the improved model, the ones model updating adjusts: housing stiffness
@@ -129,12 +134,14 @@ RIG_PARAMETERS = dict(housing_kx=2.0e7, housing_ky=6.0e7, belt_stiffness=2.0e5,
                       tilt_stiffness=2.0e3)
 
 #: The improved model's parameters after updating against the measured frequencies
-#: (:func:`fit_thesis_rig` from RIG_PARAMETERS, rounded to two digits): within 1 % of thesis
-#: Table 6.1 on all five modes. The horizontal housing ends on its upper bound: next to the
-#: bearing's own horizontal stiffness (~1e7 N/m under gravity with C3 clearance) it is rigid,
-#: and the frequencies no longer tell its value. The run-up simulation uses these.
-RIG_FITTED = dict(housing_kx=1.0e9, housing_ky=6.5e7, belt_stiffness=3.8e6,
-                  tilt_stiffness=2.4e4)
+#: (:func:`fit_thesis_rig` from RIG_PARAMETERS, rounded to two digits): within 1.2 % of
+#: thesis Table 6.1 on all five modes. The horizontal housing ends on its upper bound: next
+#: to the bearings' own horizontal stiffness (3e6 and 2e7 N/m under their static loads with
+#: C3 clearance) it is rigid, and the frequencies no longer tell its value. The stiff belt
+#: holds the pulley end: bearing A, between it and the overhung disc's bearing B, carries
+#: only ~14 N (B ~455 N). The run-up simulation uses these.
+RIG_FITTED = dict(housing_kx=1.0e9, housing_ky=6.2e7, belt_stiffness=3.8e6,
+                  tilt_stiffness=3.3e4)
 
 RIG_VARIANTS = ("cylindrical", "spherical", "ball-bearing", "improved")
 
@@ -190,12 +197,13 @@ def thesis_rig(variant: str = "improved", *, clearance: float | None = None, **p
         return rotor, TorsionalModel(rotor, springs={0: drive_clamp}), nodes
     pulley_m, pulley_j = dim["pulley_mass"], dim["pulley_polar_inertia"]
     discs.append(Disc(0, pulley_m, pulley_j, 0.5 * pulley_j, name="pulley"))
-    rotor = Rotor(shaft, discs, supports + [Belt(0, par["belt_stiffness"])],
-                  name="thesis rig, improved")
-    rotor = linearise_ball_bearings(rotor)
-    # the bearings now carry their static loads (solved on rigid housings: a housing moves
-    # the bearing by micrometres, which changes the load split of this nearly statically
-    # determinate rotor negligibly); put each on its housing
+    belt = Belt(0, par["belt_stiffness"], pull=dim["belt_pull"], name="belt")
+    rotor = Rotor(shaft, discs, supports + [belt], name="thesis rig, improved")
+    # the bearings' static loads, solved with the housings' compliance in series: with a
+    # stiff belt the rotor is statically indeterminate, and the micrometres a housing gives
+    # move the load split (the run-up's nonlinear static state must find the same loads)
+    housing = (par["housing_kx"], par["housing_ky"], dim["housing_mass"])
+    rotor = linearise_ball_bearings(rotor, housings={n_a: housing, n_b: housing})
     final = []
     for s in rotor.supports:
         if isinstance(s, BallBearingSupport):
@@ -259,9 +267,11 @@ def thesis_rig_for_simulation(**parameters):
                 for s in improved.supports if isinstance(s, Housing)}
     supports = [BallBearingSupport(node, b6206, tilt_stiffness=par["tilt_stiffness"])
                 for node in housings] + [s for s in improved.supports if isinstance(s, Belt)]
-    # static loads of the bearings with the pulley and the belt (rigid housings, as in
+    # static loads of the bearings with the pulley, the belt and the housings (as in
     # thesis_rig): they set the linearised stiffness used to choose the time step
-    rotor = linearise_ball_bearings(improved.with_supports(supports))
+    rotor = linearise_ball_bearings(improved.with_supports(supports),
+                                    housings={n: (h.kx, h.ky, h.mass)
+                                              for n, h in housings.items()})
     return rotor, housings, nodes
 
 

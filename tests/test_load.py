@@ -194,3 +194,37 @@ def test_load_zone_under_combined_load_covers_the_loaded_balls():
         assert np.all(off[ld.loads > 0] <= half + 1e-9)
         assert np.all(ld.loads[off > half + 1e-9] == 0)
     assert rl.load_distribution(b, 1000.0, axial_load=1000.0).load_zone_half_angle == math.pi
+
+
+def test_linearise_with_a_belt_pull_on_two_bearings_gives_the_statically_determinate_loads():
+    # two ball bearings (no tilt bushing) and a belt pulling 300 N down at node 0: the
+    # reactions of a beam on two supports do not depend on the supports' stiffness, so very
+    # stiff linear springs give them too (to 1e-6 of the load: the springs' 1e12 N/m). The
+    # nonlinear solution with clearance must find the same loads
+    from rotorlab import examples
+
+    r = examples.overhung_rotor()
+    b = rl.bearing("6206")
+    belt = rl.Belt(0, 0.0, pull=300.0)
+    nonlinear = rl.linearise_ball_bearings(r.with_supports(
+        [rl.BallBearingSupport(s.node, b) for s in r.supports] + [belt]))
+    loads = np.array([s.load for s in nonlinear.supports[:2]])
+    stiff = rl.static_deflection(r.with_supports(
+        [rl.LinearBearing(s.node, 1e12) for s in r.supports] + [belt]))
+    np.testing.assert_allclose(loads, stiff.bearing_loads[:2], atol=1e-6 * np.abs(loads).max())
+    assert loads[:, 1].sum() == pytest.approx(-(r.mass * 9.80665 + 300.0), rel=1e-9)
+
+
+def test_a_bearing_left_floating_in_its_clearance_warns_and_has_no_stiffness(monkeypatch):
+    # the rig without its belt pull: the stiff belt spring holds the pulley end and the
+    # overhung disc's moment lifts the shaft at bearing A off its lower balls, but not as far
+    # as the upper ones — A floats. linearise says so, gives it load (0, 0) and no stiffness
+    # (the tangent stiffness falls to zero with the load as F^(1/3)), never a division by zero
+    from rotorlab import examples
+
+    monkeypatch.setitem(examples.RIG_DIMENSIONS, "belt_pull", 0.0)
+    with pytest.warns(UserWarning, match="node 5 floats in its clearance"):
+        rotor, _, _ = examples.thesis_rig("improved", **examples.RIG_FITTED)
+    a = rotor.supports[0]
+    assert np.all(a.bearing.kxx == 0.0) and a.bearing.kyy == 0.0
+    assert np.all(rl.BallBearingSupport(0, rl.bearing("6206"), load=(0.0, 0.0)).stiffness == 0)

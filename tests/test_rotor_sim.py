@@ -44,13 +44,20 @@ def test_static_start_is_in_equilibrium(rig):
     # at rest nothing moves: the start is the static equilibrium (forces constant to 1e-6)
     f = sim.bearing_forces
     assert np.abs(f - f[:, :, :1]).max() < 1e-6 * np.abs(f[:, :, 0]).max()
-    # the bearings and the belt carry the weight of the rotor (shaft, disc, pulley). The belt
-    # force comes from the pulley's displacement recovered from the reduced coordinates; the
-    # pulley is an interior node, whose static deflection under the distributed weight the
-    # truncated fixed-interface modes carry to 4e-5 of the weight (measured): 1e-4
+    # the bearings and the belt's spring carry the weight of the rotor (shaft, disc, pulley)
+    # and the belt's pull (300 N down). The spring's force comes from the pulley's
+    # displacement recovered from the reduced coordinates; the pulley is an interior node:
+    # its static sag is exact because the reduced basis holds the static correction for the
+    # constant load (without it: 8e-4 of the weight off)
     belt = [s for s in rotor.supports if isinstance(s, rl.Belt)][0]
-    belt_force = -belt.stiffness * sim.displacement(belt.node)[1][0]
-    assert f[:, 1, 0].sum() + belt_force == pytest.approx(rotor.mass * 9.80665, rel=1e-4)
+    spring = -belt.stiffness * sim.displacement(belt.node)[1][0]
+    assert belt.pull == examples.RIG_DIMENSIONS["belt_pull"] > 0
+    assert f[:, 1, 0].sum() + spring == pytest.approx(rotor.mass * 9.80665 + belt.pull,
+                                                      rel=1e-6)
+    # and they are the loads the linearised rig was built with (the same static problem,
+    # solved on the full model by linearise_ball_bearings): 1e-6 of the largest
+    loads = np.array([s.load for s in rotor.supports if isinstance(s, rl.BallBearingSupport)])
+    np.testing.assert_allclose(-f[:, :, 0], loads, atol=1e-6 * np.abs(loads).max())
 
 
 def test_one_x_response_scales_with_the_unbalance(rig):
@@ -123,6 +130,23 @@ def test_stft_order_ridge_peaks_where_the_linear_campbell_diagram_puts_the_criti
         peaks, props = sps.find_peaks(ridge.amplitude, prominence=0.0)
         two = np.sort(ridge.speeds[peaks[np.argsort(props["prominences"])[-2:]]])
         np.testing.assert_allclose(two, first, rtol=0.05, err_msg=f"direction {direction}")
+
+
+def test_progress_reports_the_fraction_done_and_changes_nothing(rig):
+    # the run in pieces, each from the state the last ended in, is the same arithmetic:
+    # bit-for-bit the same result; the fractions rise to exactly 1
+    rotor, housings, nodes = rig
+    kwargs = dict(fs=2000.0, housings=housings, unbalance=[examples.rig_unbalance(0.03, nodes)])
+    whole = simulate_rotor(rotor, rl.sim.runup(0.0, rl.rpm(600.0), 0.5), **kwargs)
+    seen = []
+    pieces = simulate_rotor(rotor, rl.sim.runup(0.0, rl.rpm(600.0), 0.5), progress=seen.append,
+                            **kwargs)
+    np.testing.assert_array_equal(pieces.states, whole.states)
+    np.testing.assert_array_equal(pieces.housing_acceleration, whole.housing_acceleration)
+    assert len(seen) == rl.sim.rotor_sim.PROGRESS_STEPS and seen[-1] == 1.0
+    assert np.all(np.diff(seen) > 0)
+    with pytest.raises(TypeError, match="progress must be a callable"):
+        simulate_rotor(rotor, rl.rpm(600.0), 0.01, housings=housings, progress=0.5)
 
 
 def test_bad_input(rig):

@@ -31,6 +31,14 @@ APPS = [
      "Campbell diagram of an overhung rotor: forward and backward whirl split with speed, "
      "more for a thin disc than for a drum; critical speeds, 3-D mode shapes, and the finite "
      "elements against the closed-form quartic."),
+    ("support_models", "SupportModelsApp", "Support models",
+     "The thesis rig on cylindrical joints, spherical joints, ball bearings and housings: "
+     "its five natural frequencies against the measurements, hand tuning and a least-squares "
+     "fit of the improved model, mode shapes and the Campbell diagram."),
+    ("runup_order_tracking", "RunupApp", "Run-up and order tracking",
+     "The thesis rig run up to 1200 rpm with 30 g or 66 g in the disc (and an outer-race "
+     "spall): STFT Campbell diagram with the orders and natural frequencies, order map, "
+     "order cuts, and why order tracking removes the smearing of a fixed-rate spectrum."),
 ]
 
 KERNEL = {"display_name": "Python 3", "language": "python", "name": "python3"}
@@ -38,7 +46,8 @@ KERNEL = {"display_name": "Python 3", "language": "python", "name": "python3"}
 
 def app_notebook(module_class: str, title: str) -> nbformat.NotebookNode:
     nb = new_notebook(metadata={"kernelspec": KERNEL, "title": title})
-    nb.cells = [new_code_cell(f"from rotorlab.ui import {module_class}\n\n{module_class}().widget")]
+    nb.cells = [new_code_cell(f"from rotorlab.ui import {module_class}\n\n{module_class}().widget",
+                              id="app")]  # a fixed id: regenerating changes nothing
     return nb
 
 
@@ -51,7 +60,7 @@ def gallery() -> nbformat.NotebookNode:
     lines += ["", "Course notebooks with the theory and exercises behind each app are in the "
               "`notebooks/` folder of the repository."]
     nb = new_notebook(metadata={"kernelspec": KERNEL, "title": "rotorlab apps"})
-    nb.cells = [new_markdown_cell("\n".join(lines))]
+    nb.cells = [new_markdown_cell("\n".join(lines), id="gallery")]
     return nb
 
 

@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import dataclasses
+import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
+from .. import _validate as v
 from .._blas import single_threaded_blas
-from ..rotor.model import Rotor
+from ..rotor.model import GRAVITY, Rotor
 from ..rotor.supports import BallBearingSupport, Belt, Housing, Joint, LinearBearing
 from ._common import check_rotor
 
@@ -36,12 +39,13 @@ class StaticResult:
 
 @single_threaded_blas()
 def static_deflection(rotor: Rotor, extra_loads=None, *, gravity: bool = True) -> StaticResult:
-    """Solve K q = f for gravity acting in −y (if ``gravity``) plus ``extra_loads``, a vector
-    over all DOFs in N and N·m (e.g. a belt pull). Raises if the supports leave a rigid-body
-    motion (K singular): a rotor must be supported to carry a static load."""
+    """Solve K q = f for gravity acting in −y (if ``gravity``), the supports' constant forces
+    (a :class:`~rotorlab.rotor.Belt`'s pull) and ``extra_loads``, a vector over all DOFs in N
+    and N·m. Raises if the supports leave a rigid-body motion (K singular): a rotor must be
+    supported to carry a static load."""
     rotor = check_rotor(rotor)
     asm = rotor.assembled
-    f = asm.gravity.copy() if gravity else np.zeros(asm.M.shape[0])
+    f = asm.static_load.copy() if gravity else asm.static_load - asm.gravity
     if extra_loads is not None:
         extra = np.asarray(extra_loads, dtype=float)
         if extra.shape != f.shape or not np.all(np.isfinite(extra)):
@@ -75,52 +79,172 @@ def static_deflection(rotor: Rotor, extra_loads=None, *, gravity: bool = True) -
 
 
 @single_threaded_blas()
-def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, max_iter: int = 50,
-                            rtol: float = 1e-6) -> Rotor:
+def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
+                            max_iter: int = 100, rtol: float = 1e-10) -> Rotor:
     """The rotor with every :class:`BallBearingSupport` given its static operating load,
-    consistent with the rotor's static solution under gravity and ``extra_loads``.
+    consistent with the rotor's static solution under gravity, the supports' constant forces
+    (a belt's pull) and ``extra_loads`` (a vector over the rotor's DOFs, N and N·m).
 
-    Fixed-point iteration: each ball bearing is replaced by its secant stiffness
-    |F|/|δ| along the load (which reproduces the nonlinear bearing's static force for its
-    displacement, clearance included), the static problem is solved, the reactions give new
-    bearing loads, until the loads change by less than ``rtol``. For a rotor on two bearings
-    the loads are statically determinate and one step suffices; a belt or more bearings
-    make them depend on the stiffnesses. The returned supports carry their loads; their
-    dynamic stiffness is the tangent one at that load."""
-    from ..bearing.load import load_distribution
+    The static problem is solved with the bearings' nonlinear Hertz forces, clearance
+    included (Newton's method with the analytic contact Jacobians and a backtracking line
+    search), their tilt bushings and, under the bearings, the housings ``housings`` =
+    {node: (k_x, k_y)} in N/m or {node: (k_x, k_y, mass)} with the housing's mass in kg
+    (its weight on its springs). For a rotor on two bearings the loads are
+    statically determinate; a belt or more bearings make them depend on every stiffness,
+    and then a housing's few micrometres move a stiff belt's force by tens of newtons. The
+    returned supports carry their loads; their dynamic stiffness is the tangent one at that
+    load. A bearing that the solution leaves unloaded (its journal floating in the
+    clearance) gets load (0, 0) and no stiffness, with a warning naming it."""
+    from ..bearing.load import contact_forces
 
     rotor = check_rotor(rotor)
     indices = [i for i, s in enumerate(rotor.supports) if isinstance(s, BallBearingSupport)]
     if not indices:
         return rotor
     supports = list(rotor.supports)
-    secant = {i: 1e8 for i in indices}  # N/m, a first guess of the right order for 10–100 mm
-    loads = {i: np.zeros(2) for i in indices}
+    series, weights = {}, {}
+    for node, spec in dict(housings or {}).items():
+        if len(spec) not in (2, 3):
+            raise ValueError(f"housings[{node}]={spec!r}: give (k_x, k_y) in N/m, or "
+                             "(k_x, k_y, mass) with the housing's mass in kg")
+        series[node] = (v.positive(f"housings[{node}][0]", spec[0], "N/m"),
+                        v.positive(f"housings[{node}][1]", spec[1], "N/m"))
+        weights[node] = v.non_negative(f"housings[{node}][2]", spec[2], "kg") \
+            if len(spec) == 3 else 0.0
+    # the linear part: each ball bearing's tilt bushing, on a housing spring where one is given
+    # (the housing's own weight sags its springs and so moves the load split too)
+    trial = list(supports)
+    for i in indices:
+        s = supports[i]
+        bush = LinearBearing(s.node, 0.0, 0.0, tilt_stiffness=s.tilt_stiffness, name=s.name)
+        trial[i] = Housing(bush, max(weights.get(s.node, 0.0), 1e-9), *series[s.node]) \
+            if s.node in series else bush
+    lin = dataclasses.replace(rotor, supports=tuple(trial))
+    asm = lin.assembled
+    position = {int(dof): k for k, dof in enumerate(asm.free)}
+    K = asm.K[np.ix_(asm.free, asm.free)]
+    f = asm.static_load[asm.free].copy()
+    if extra_loads is not None:
+        extra = np.asarray(extra_loads, dtype=float)
+        n_rotor = rotor.assembled.M.shape[0]
+        if extra.shape != (n_rotor,) or not np.all(np.isfinite(extra)):
+            raise ValueError(f"extra_loads must be a finite vector of length {n_rotor}")
+        padded = np.zeros(asm.M.shape[0])
+        padded[:n_rotor] = extra
+        f += padded[asm.free]
+    links = []
+    for i in indices:
+        node = supports[i].node
+        if 4 * node not in position or 4 * node + 1 not in position:
+            raise ValueError(f"supports[{i}]: the shaft's translation at node {node} is fixed")
+        shaft = [position[4 * node], position[4 * node + 1]]
+        ground = [position[int(d)] for d in asm.housing_dofs[i][:2]] if i in asm.housing_dofs \
+            else None
+        links.append((i, shaft, ground))
+
+    def residual(q):
+        r = f - K @ q
+        jac = -K.copy()
+        forces = {}
+        for i, shaft, ground in links:
+            rel = q[shaft] - (q[ground] if ground is not None else 0.0)
+            force, jb, *_ = contact_forces(supports[i].bearing, rel)
+            forces[i] = force[:2]
+            jb = jb[:2, :2]
+            r[shaft] += force[:2]
+            jac[np.ix_(shaft, shaft)] += jb
+            if ground is not None:
+                r[ground] -= force[:2]
+                jac[np.ix_(shaft, ground)] -= jb
+                jac[np.ix_(ground, shaft)] -= jb
+                jac[np.ix_(ground, ground)] += jb
+        return r, jac, forces
+
+    q = _secant_start(rotor, supports, indices, links, series, weights, extra_loads, asm,
+                      position)
+    soft = np.zeros_like(K)
+    for _, shaft, ground in links:
+        soft[shaft, shaft] += 1e3
+        if ground is not None:
+            soft[ground, ground] += 1e3
+            soft[shaft, ground] -= 1e3
+            soft[ground, shaft] -= 1e3
+    scale = max(float(np.linalg.norm(f)), 1.0)
+    r, jac, forces = residual(q)
     for _ in range(max_iter):
-        trial = list(supports)
-        for i in indices:
-            s = supports[i]
-            trial[i] = LinearBearing(s.node, secant[i], secant[i], name=s.name)
-        st = static_deflection(dataclasses.replace(rotor, supports=tuple(trial)), extra_loads)
-        change = 0.0
-        for i in indices:
-            new = st.bearing_loads[i]
-            change = max(change, np.linalg.norm(new - loads[i]) / max(np.linalg.norm(new), 1e-9))
-            loads[i] = new
-            magnitude = float(np.linalg.norm(new))
-            angle = float(np.arctan2(new[1], new[0])) if magnitude > 0 else -0.5 * np.pi
-            ld = load_distribution(supports[i].bearing, magnitude, load_angle=angle)
-            if ld.radial_displacement == 0.0:
-                raise ValueError(
-                    f"supports[{i}]: the static load {magnitude:.3g} N leaves every ball of the "
-                    "bearing inside its clearance: no stiffness to linearise about"
-                )
-            secant[i] = magnitude / ld.radial_displacement
-        if change < rtol:
+        if np.linalg.norm(r) <= rtol * scale:
             break
+        # a journal inside its clearance has no contact stiffness, and a shaft held only by
+        # such bearings no stiffness at all: a weak spring (1 kN/m, far below any contact)
+        # in the step's Jacobian keeps it defined and points it towards the races
+        step = np.linalg.lstsq(jac - soft, r, rcond=None)[0]
+        # backtracking: the contact law is stiffening and has a kink at the clearance
+        t = 1.0
+        for _ in range(30):
+            trial_q = q - t * step
+            r_new, jac_new, forces_new = residual(trial_q)
+            if np.linalg.norm(r_new) < np.linalg.norm(r):
+                break
+            t *= 0.5
+        q, r, jac, forces = trial_q, r_new, jac_new, forces_new
     else:
-        raise ValueError(f"linearise_ball_bearings did not converge in {max_iter} iterations "
-                         f"(last relative change {change:.3g})")
+        raise ValueError(f"linearise_ball_bearings: the static solution did not converge in "
+                         f"{max_iter} Newton steps (residual {np.linalg.norm(r):.3g} N)")
+    loads = {}
+    for i, _, _ in links:
+        loads[i] = -forces[i]  # the shaft's load on the bearing
+        if np.linalg.norm(loads[i]) <= 1e-9 * scale:
+            loads[i] = np.zeros(2)
+            warnings.warn(
+                f"supports[{i}]: in the static solution the journal of the bearing at node "
+                f"{supports[i].node} floats in its clearance, unloaded: it has no stiffness "
+                "(load it, e.g. with a belt pull, or reduce the clearance)", stacklevel=2)
     for i in indices:
         supports[i] = dataclasses.replace(supports[i], load=tuple(float(x) for x in loads[i]))
     return dataclasses.replace(rotor, supports=tuple(supports))
+
+
+def _secant_start(rotor, supports, indices, links, series, weights, extra_loads, asm,
+                  position):
+    """A starting point for Newton: each ball bearing replaced by its secant stiffness
+    |F|/|δ| along its load (δ from the ring's centre, clearance included), in series with
+    its housing, the static problem solved and the loads fed back, a few times. Newton
+    cannot start inside the clearance (no contact force, no stiffness); the secant springs
+    put every journal out at the races."""
+    from ..bearing.load import load_distribution
+
+    secant = {i: 1e8 for i in indices}  # N/m, the order of a small bearing's stiffness
+    q_trial = None
+    for it in range(12):
+        trial = list(supports)
+        for i in indices:
+            s = supports[i]
+            k = secant[i]
+            kx, ky = series.get(s.node, (math.inf, math.inf))
+            trial[i] = LinearBearing(s.node, k * kx / (k + kx) if kx < math.inf else k,
+                                     k * ky / (k + ky) if ky < math.inf else k,
+                                     tilt_stiffness=s.tilt_stiffness, name=s.name)
+        q_trial = static_deflection(dataclasses.replace(rotor, supports=tuple(trial)),
+                                    extra_loads)
+        for i in indices:
+            load = q_trial.bearing_loads[i]
+            magnitude = float(np.linalg.norm(load))
+            if magnitude == 0.0:
+                continue
+            ld = load_distribution(supports[i].bearing, magnitude,
+                                   load_angle=float(np.arctan2(load[1], load[0])))
+            new = magnitude / ld.radial_displacement if ld.radial_displacement > 0 else 1e8
+            # relaxed (geometric mean) after a few plain steps: a stiff belt makes them swing
+            secant[i] = new if it < 4 else math.sqrt(secant[i] * new)
+    q = np.zeros(len(asm.free))
+    full = q_trial.full_solution
+    for dof, k in position.items():
+        if dof < full.size:
+            q[k] = full[dof]
+    for i, _, ground in links:
+        if ground is not None:  # the housing carries the bearing's load on its springs
+            kx, ky = series[supports[i].node]
+            load = q_trial.bearing_loads[i]
+            weight = weights.get(supports[i].node, 0.0) * GRAVITY
+            q[ground] = [load[0] / kx, (load[1] - weight) / ky]
+    return q

@@ -69,7 +69,8 @@ class _Assembler:
 @dataclass(frozen=True)
 class AssembledRotor:
     """Global matrices of a rotor on all DOFs (constrained ones included) and the index of the
-    free DOFs. Shapes (n, n); ``gravity`` (n,) is the weight load in −y (N, N·m)."""
+    free DOFs. Shapes (n, n); ``gravity`` (n,) is the weight load in −y (N, N·m);
+    ``static_load`` (n,) the weight plus the supports' constant forces (a belt's pull)."""
 
     M: np.ndarray
     K: np.ndarray
@@ -79,6 +80,7 @@ class AssembledRotor:
     free: np.ndarray
     labels: tuple[str, ...]
     housing_dofs: dict
+    static_load: np.ndarray
 
     def reduced(self):
         """(M, K, C, G) restricted to the free DOFs (computed once; do not modify them)."""
@@ -239,9 +241,13 @@ class Rotor:
         gravity[: f_nodes.size] = f_nodes
         for i, dofs in housing_dofs.items():
             gravity[dofs[1]] -= self.supports[i].mass * GRAVITY
+        static_load = gravity.copy()
+        for s in self.supports:
+            if isinstance(s, Belt):
+                static_load[4 * s.node : 4 * s.node + 2] += s.static_force
         free = np.setdiff1d(np.arange(asm.n), np.array(fixed, dtype=int))
         return AssembledRotor(mats["M"], mats["K"], mats["C"], mats["G"], gravity, free,
-                              tuple(asm.labels), housing_dofs)
+                              tuple(asm.labels), housing_dofs, static_load)
 
     def with_supports(self, supports) -> Rotor:
         """The same rotor on other supports."""

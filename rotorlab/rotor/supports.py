@@ -135,19 +135,28 @@ class Housing:
 @dataclass(frozen=True)
 class Belt:
     """A belt modelled as a spring of ``stiffness`` (N/m) and ``damping`` (N·s/m) acting at
-    shaft ``node`` along the direction ``angle`` (rad from +x; π/2 = vertical)."""
+    shaft ``node`` along the direction ``angle`` (rad from +x; π/2 = vertical), and the
+    constant ``pull`` (N) of its tension on the shaft, towards the driving pulley, which
+    lies along −(cos angle, sin angle): with the default vertical belt, below the shaft."""
 
     node: int
     stiffness: float
     angle: float = math.pi / 2
     damping: float = 0.0
     name: str = ""
+    pull: float = 0.0
 
     def __post_init__(self):
         v.integer("node", self.node, 0, None)
         v.non_negative("stiffness", self.stiffness, "N/m")
         v.real("angle", self.angle, "rad")
         v.non_negative("damping", self.damping, "N·s/m")
+        v.non_negative("pull", self.pull, "N")
+
+    @property
+    def static_force(self) -> np.ndarray:
+        """The pull as a force (F_x, F_y) on the shaft, N."""
+        return -self.pull * np.array([math.cos(self.angle), math.sin(self.angle)])
 
     def _stamp(self, asm):
         n = np.array([math.cos(self.angle), math.sin(self.angle)])
@@ -189,7 +198,8 @@ class BallBearingSupport:
 
     @property
     def stiffness(self) -> np.ndarray:
-        """2×2 cage-averaged tangent stiffness at ``load``, N/m."""
+        """2×2 cage-averaged tangent stiffness at ``load``, N/m (zero for an unloaded bearing
+    with clearance: its journal floats)."""
         if self.load is None:
             raise ValueError(
                 f"BallBearingSupport at node {self.node} has no operating load: pass "
@@ -197,6 +207,10 @@ class BallBearingSupport:
             )
         fx, fy = self.load
         magnitude = math.hypot(fx, fy)
+        if magnitude == 0.0 and self.bearing.clearance > 0.0:
+            # the journal floats in the clearance: no ball touches, no stiffness (the tangent
+            # stiffness falls to zero as F^(1/3) when the load goes to zero)
+            return np.zeros((2, 2))
         angle = math.atan2(fy, fx) if magnitude > 0 else -0.5 * math.pi
         return bearing_stiffness(self.bearing, magnitude, load_angle=angle,
                                  cage_averaged=True, n_angles=8).radial

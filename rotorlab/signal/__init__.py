@@ -26,6 +26,7 @@ from .order_tracking import (
     resample_angle,
     tacho_to_angle,
 )
+from .runup_analysis import NaturalFrequencyLines, OrderLine, RunupAnalysis, runup_analysis
 from .spectrum import PowerSpectralDensity, Spectrum, psd, spectrum
 from .stft import Ridge, STFTCampbell, stft_campbell
 
@@ -34,12 +35,15 @@ __all__ = [
     "BandSelection",
     "EnvelopeSpectrum",
     "FaultMarkers",
+    "NaturalFrequencyLines",
     "OrderCut",
+    "OrderLine",
     "OrderMap",
     "OrderSpectrum",
     "PeakMatches",
     "PowerSpectralDensity",
     "Ridge",
+    "RunupAnalysis",
     "STFTCampbell",
     "SpectralKurtosis",
     "Spectrum",
@@ -52,6 +56,7 @@ __all__ = [
     "order_spectrum",
     "psd",
     "resample_angle",
+    "runup_analysis",
     "select_band",
     "spectral_kurtosis",
     "spectrum",

@@ -167,10 +167,10 @@ def _natural_lines(campbell: CampbellResult | None, max_frequency: float):
                         f"of the linear model) or None, got {type(campbell).__name__}")
     f = np.asarray(campbell.frequencies_hz, dtype=float)
     keep = np.nanmin(f, axis=0) <= max_frequency
-    return NaturalFrequencyLines(speeds=np.asarray(campbell.speeds, dtype=float),
-                                 frequencies_hz=f[:, keep], whirl=np.asarray(campbell.whirl)[:, keep],
-                                 source=f"linear model, {int(keep.sum())} modes ≤ "
-                                        f"{max_frequency:g} Hz")
+    return NaturalFrequencyLines(
+        speeds=np.asarray(campbell.speeds, dtype=float), frequencies_hz=f[:, keep],
+        whirl=np.asarray(campbell.whirl)[:, keep],
+        source=f"linear model, {int(keep.sum())} modes ≤ {max_frequency:g} Hz")
 
 
 def runup_analysis(sim, *, bearing: BallBearing, sensor=("B", "vertical"), label: str = "",

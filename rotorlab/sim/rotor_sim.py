@@ -32,8 +32,8 @@ class ReducedRotor:
 
     T (n_free, n) maps reduced coordinates to the rotor's free DOFs; the first 2·n_b
     reduced coordinates are u_x, u_y at the bearing nodes. M, K, C, G are the projected
-    matrices, gravity the projected weight. ``cutoff_hz`` the highest fixed-interface mode
-    kept."""
+    matrices, gravity the projected constant load (the weight and any belt pull).
+    ``cutoff_hz`` the highest fixed-interface mode kept."""
 
     rotor: Rotor
     bearing_nodes: tuple
@@ -54,7 +54,8 @@ class ReducedRotor:
 
 def craig_bampton(rotor: Rotor, bearing_nodes, cutoff_hz: float = 1500.0) -> ReducedRotor:
     """Reduce ``rotor`` (without the bearings at ``bearing_nodes``) keeping u_x, u_y at those
-    nodes and the fixed-interface modes below ``cutoff_hz`` (Hz)."""
+    nodes, the fixed-interface modes below ``cutoff_hz`` (Hz) and the static correction for
+    the rotor's weight."""
     v.positive("cutoff_hz", cutoff_hz, "Hz")
     asm = rotor.assembled
     free = list(asm.free)
@@ -79,15 +80,35 @@ def craig_bampton(rotor: Rotor, bearing_nodes, cutoff_hz: float = 1500.0) -> Red
     keep = np.sqrt(np.clip(w2, 0, None)) / (2 * math.pi) <= cutoff_hz
     keep[: min(4, keep.size)] = True
     phi = phi[:, keep]
+    # the static correction for the constant load (weight, belt pull): the interior's
+    # deflection under it with the bearing nodes held, M-orthogonal to the kept modes. With
+    # it the reduced model's static equilibrium is the full model's for any bearing forces
+    # (the truncated modes otherwise miss part of the sag at interior nodes such as the
+    # pulley); it is a smooth shape, so it adds no stiff mode (no shorter time step)
+    g_i = asm.static_load[asm.free][interior]
+    if np.any(g_i):
+        m_ii = M[np.ix_(interior, interior)]
+        sag = sla.solve(0.5 * (kii + kii.T), g_i, assume_a="pos")
+        whole = math.sqrt(max(float(sag @ m_ii @ sag), 0.0))
+        sag -= phi @ (phi.T @ (m_ii @ sag))
+        # small next to the whole sag (most of it is in the first modes), but a stiff belt
+        # turns even 0.05 µm at the pulley into a visible force
+        norm = math.sqrt(max(float(sag @ m_ii @ sag), 0.0))
+        if norm > 1e-10 * whole:
+            phi = np.column_stack([phi, sag / norm])
     n_b, n_m = boundary.size, phi.shape[1]
     T = np.zeros((len(free), n_b + n_m))
     T[boundary, np.arange(n_b)] = 1.0
     T[np.ix_(interior, np.arange(n_b))] = psi
     T[np.ix_(interior, n_b + np.arange(n_m))] = phi
     red = [T.T @ X @ T for X in (M, K, C, G)]
-    gravity = T.T @ asm.gravity[asm.free]
+    gravity = T.T @ asm.static_load[asm.free]
     cut = float(np.sqrt(w2[keep].max()) / (2 * math.pi)) if n_m else 0.0
     return ReducedRotor(rotor, tuple(bearing_nodes), T, *red, gravity, cut)
+
+
+#: How many times simulate_rotor reports progress during a run (when asked to).
+PROGRESS_STEPS = 40
 
 
 @dataclass(frozen=True)
@@ -159,6 +180,7 @@ def simulate_rotor(
     substeps: int | None = None,
     max_order: float | None = None,
     motor: MotorExcitation | None = None,
+    progress=None,
 ) -> RotorSimulation:
     """Simulate ``rotor`` on its :class:`BallBearingSupport` bearings (nonlinear Hertz
     contacts with clearance), driven through the speed ``profile`` (a SpeedProfile or a
@@ -170,7 +192,9 @@ def simulate_rotor(
     will analyse, checked against fs/2 at the top speed; motor : a
     :class:`MotorExcitation` (the belt-driven motor's order force), or None. Other supports
     of the rotor (belt, linear bearings, joints) stay linear, and so does each ball bearing's
-    tilt bushing. The rotor starts at its static equilibrium."""
+    tilt bushing. The rotor starts at its static equilibrium. progress : a callable that
+    receives the fraction done (0 … 1] about :data:`PROGRESS_STEPS` times during the run
+    (for a progress bar), or None."""
     if not isinstance(rotor, Rotor):
         raise TypeError(f"rotor must be a Rotor, got {type(rotor).__name__}")
     prof = profile if isinstance(profile, SpeedProfile) else constant(
@@ -199,6 +223,9 @@ def simulate_rotor(
         if not 0 <= u.node < rotor.n_nodes:
             raise ValueError(f"unbalance[{i}].node={u.node}: the shaft has nodes 0 … "
                              f"{rotor.n_nodes - 1}")
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress must be a callable taking the fraction done, got "
+                        f"{type(progress).__name__}")
     if motor is not None:
         if not isinstance(motor, MotorExcitation):
             raise TypeError(f"motor must be a MotorExcitation, got {type(motor).__name__}")
@@ -218,13 +245,7 @@ def simulate_rotor(
                        tilt_damping=s.tilt_damping, name=f"tilt bushing at node {s.node}")
          if isinstance(s, BallBearingSupport) else s for s in rotor.supports])
     nodes = tuple(s.node for s in ball)
-    # the nodes of the other springs to ground (belt, linear bearings, housings) are kept
-    # physical too, after the ball-bearing nodes: then a rigid translation of the rotor lies
-    # in the reduced basis, and the reduced statics balance the forces exactly
-    free = set(linear.assembled.free)
-    extra = sorted({s.node for s in linear.supports if isinstance(getattr(s, "node", None), int)
-                    and 4 * s.node in free and 4 * s.node + 1 in free} - set(nodes))
-    red = craig_bampton(linear, nodes + tuple(extra), cutoff_hz)
+    red = craig_bampton(linear, nodes, cutoff_hz)
     n = red.K.shape[0]
     bp = np.zeros((len(ball), kern.N_PARAMS + 2 * max(s.bearing.n_balls for s in ball)))
     per_bearing = []
@@ -261,8 +282,21 @@ def simulate_rotor(
     forces = np.empty((t_out.size, len(ball), 2))
     hacc = np.empty((t_out.size, len(ball), 2))
     start = time.perf_counter()
-    kern.integrate_rotor_rk4(s0, t_out, n_sub, minv, red.K, red.C, red.G, red.gravity, unb,
-                             prof.times, prof.speeds, bp, dfx, states, forces, hacc)
+    # with a progress callback the run goes in pieces, each starting from the state the last
+    # one ended in (the same arithmetic: the results do not change)
+    n_pieces = 1 if progress is None else int(min(PROGRESS_STEPS, max(1, t_out.size - 1)))
+    edges = np.unique(np.linspace(0, t_out.size - 1, n_pieces + 1).round().astype(int))
+    state = s0
+    for a, b in zip(edges[:-1], edges[1:], strict=True):
+        kern.integrate_rotor_rk4(state, t_out[a : b + 1], n_sub, minv, red.K, red.C, red.G,
+                                 red.gravity, unb, prof.times, prof.speeds, bp, dfx,
+                                 states[a : b + 1], forces[a : b + 1], hacc[a : b + 1])
+        state = states[b].copy()
+        if progress is not None:
+            progress(b / (t_out.size - 1))
+    if t_out.size == 1:
+        kern.integrate_rotor_rk4(s0, t_out, n_sub, minv, red.K, red.C, red.G, red.gravity, unb,
+                                 prof.times, prof.speeds, bp, dfx, states, forces, hacc)
     elapsed = time.perf_counter() - start
     if not np.all(np.isfinite(states)):
         raise ValueError("the integration diverged: raise substeps")

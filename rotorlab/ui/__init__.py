@@ -6,6 +6,8 @@ from .hertz_app import HertzContactApp
 from .jeffcott_app import JeffcottApp
 from .kinematics_app import BearingKinematicsApp
 from .load_app import LoadDistributionApp
+from .runup_app import RunupApp
+from .support_app import SupportModelsApp
 
 __all__ = [
     "BearingKinematicsApp",
@@ -14,4 +16,6 @@ __all__ = [
     "HertzContactApp",
     "JeffcottApp",
     "LoadDistributionApp",
+    "RunupApp",
+    "SupportModelsApp",
 ]

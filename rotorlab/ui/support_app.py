@@ -18,6 +18,7 @@ import plotly.graph_objects as go
 from .. import examples
 from .._blas import single_threaded_blas
 from ..examples import (
+    RIG_BELT_RATIO,
     RIG_BOUNDS,
     RIG_PARAMETERS,
     RIG_VARIANTS,
@@ -33,13 +34,15 @@ from ..units import rpm
 from ._base import App
 from ._controls import dropdown, log_slider, table_html
 
-#: Campbell grid: 0–1500 rpm (the thesis ran up to 1200 rpm) in 31 speeds, 6 lateral modes
+#: Campbell grid: 0–1500 rpm (the thesis ran up to 1200 rpm) in 31 speeds, the 4 lowest
+#: lateral modes (the two bending pairs; the next modes of the joint models lie above 1.9 kHz
+#: and would squash the diagram)
 MAX_RPM = 1500.0
 N_SPEEDS = 31
-N_MODES = 6
+N_MODES = 4
 #: excitation orders: the shaft (1×) and the motor, which turns ≈ 11 times faster than the
-#: rotor (pulley Ø300 mm on a Ø27.3 mm motor shaft, thesis §4.2; the 11× line of its spectra)
-ORDERS = (1.0, 11.0)
+#: rotor (RIG_BELT_RATIO: pulley Ø300 mm on a Ø27.3 mm motor shaft, the 11× of its spectra)
+ORDERS = (1.0, round(RIG_BELT_RATIO, 2))
 #: the lateral modes of THESIS_MODES (torsion has no lateral shape), index into THESIS_MODES
 LATERAL = (0, 1, 3, 4)
 _N_MODAL = 12  # modes solved at rest: enough for two bending modes in each direction
@@ -116,7 +119,7 @@ class RigState:
                                  orders=ORDERS)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _fixed_state(variant: str) -> RigState:
     """The three support models without parameters never change: computed once."""
     return RigState(variant, {})
@@ -238,7 +241,8 @@ class SupportModelsApp(App):
         s = self.state
         f = campbell_figure(s.campbell, fig=fig)
         mark_torsion(f, s.frequencies_hz[2])
-        f.update_layout(title=dict(text=f"Campbell diagram: {_LABELS[s.variant]}", x=0.0))
+        f.update_layout(title=dict(text=f"Campbell diagram: {_LABELS[s.variant]}", x=0.0,
+                                   y=0.98, yanchor="top"), margin=dict(t=90))
         return f
 
     # --- callbacks -----------------------------------------------------------------------
@@ -325,8 +329,8 @@ class SupportModelsApp(App):
             "whirl stiffens and its backward whirl softens (gyroscopic moments; the thesis's "
             "run-ups show the same). <b>Torsion</b> is a separate model (dotted line): it "
             "does not depend on the speed and no lateral support changes it except the belt. "
-            "The dashed lines are the excitation orders 1× (unbalance) and 11× (the motor, "
-            "≈ 11 times the rotor's speed through the belt).</p>")
+            f"The dashed lines are the excitation orders 1× (unbalance) and {ORDERS[1]:g}× (the "
+            "motor, which turns that much faster than the rotor through the belt).</p>")
 
     def _render_text(self):
         s = self.state

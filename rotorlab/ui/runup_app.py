@@ -1,0 +1,323 @@
+"""The run-up app: the thesis rig (overhung disc on two 6206 ball bearings in SNL housings,
+pulley and belt) run up from standstill with an unbalance mass in the disc, optionally with
+a spall on the outer race of bearing B; the acceleration of one housing as an STFT Campbell
+diagram with the shaft orders and the linear model's natural frequencies over it, as an
+order map and order cuts, and its fixed-rate spectrum beside its order spectrum.
+
+A run is a nonlinear time simulation (numba RK4, Craig–Bampton rotor, Hertz contacts with
+clearance) at 5 kHz: a 10 s run-up takes 2–3 s here, plus the kernel's compilation
+(about 10 s, once per machine: numba caches it) the first time. The simulation settings
+(unbalance, top speed, defect, run-up time) therefore wait for the **Run** button; the
+analysis settings (sensor, STFT segment) re-analyse the last simulation at once (~0.1 s),
+and the colour range only redraws.
+
+The progress bar follows the integration (``simulate_rotor(progress=…)`` reports the
+fraction done about forty times a run), then the analysis and the figures. The motor's 11×
+excitation seen in the measured spectra (thesis §6.3) can be switched on:
+:func:`rotorlab.examples.rig_motor`, a force along the belt at the belt ratio (its 20 N at
+1200 rpm is an assumption; the thesis does not measure it).
+"""
+
+from __future__ import annotations
+
+import functools
+import html
+import math
+import time
+
+import ipywidgets as widgets
+import numpy as np
+import plotly.graph_objects as go
+
+from ..bearing import bearing
+from ..examples import (
+    RIG_FITTED,
+    rig_motor,
+    rig_unbalance,
+    thesis_rig,
+    thesis_rig_for_simulation,
+)
+from ..linear import campbell
+from ..plotting.runup import (
+    order_cut_figure,
+    order_map_figure,
+    runup_spectra_figure,
+    stft_campbell_figure,
+)
+from ..signal.runup_analysis import runup_analysis
+from ..sim import Spall, runup, simulate_rotor
+from ..units import rpm
+from ._base import App
+from ._controls import _LAYOUT, _STYLE, dropdown, slider
+
+FS = 5000.0  # Hz: the simulation's sampling rate (0–400 Hz analysed; orders ≤ 20 at 1200 rpm)
+UNBALANCES = (("30 g", 0.030), ("66 g", 0.066))  # thesis §6.3.1.1
+TOP_SPEEDS = (("1000 rpm", 1000.0), ("1200 rpm", 1200.0))  # 66 g went to 1000 rpm, 30 g 1200
+RUNUP_TIMES = (("2 s", 2.0), ("4 s", 4.0), ("6 s", 6.0), ("8 s", 8.0), ("10 s", 10.0))
+SEGMENTS = (("512 (0.10 s, 9.8 Hz)", 512), ("1024 (0.20 s, 4.9 Hz)", 1024),
+            ("2048 (0.41 s, 2.4 Hz)", 2048), ("4096 (0.82 s, 1.2 Hz)", 4096))
+#: The outer-race spall (thesis §6.3.1.2 sizes none): 1 mm along the rolling direction,
+#: 10 µm deep, at the bottom of the outer race of bearing B (270° from +x), the middle of its
+#: load zone — the disc's weight pushes that bearing's journal down. As the defect app.
+SPALL = dict(width=1.0e-3, depth=10e-6, angle=1.5 * math.pi)
+#: Where each stage starts on the progress bar (per cent): the integration fills 0–80 %.
+_STAGE_PERCENT = {0: 0, 1: 80, 2: 90, 3: 100}
+_BUSY_STYLE = ("color:#7a4b00;background:#fff4e0;border-left:4px solid #f0a020;"
+               "padding:4px 10px;font-family:system-ui,sans-serif;")
+_compiled = False  # the simulation kernel has run in this process (compiled or loaded)
+
+
+@functools.cache
+def _rig():
+    """(rotor, housings, nodes) for the simulation, and the linear model of the same rig
+    (bearings linearised at their static loads, housings, pulley, belt)."""
+    rotor, housings, nodes = thesis_rig_for_simulation()  # the updated rig, RIG_FITTED
+    linear, _, _ = thesis_rig("improved", **RIG_FITTED)
+    return rotor, housings, nodes, linear
+
+
+@functools.cache
+def _campbell(top_rpm: float):
+    """Natural frequencies of the linear rig from 0 to ``top_rpm`` (25 speeds)."""
+    linear = _rig()[3]
+    return campbell(linear, np.linspace(0.0, rpm(top_rpm), 25), n_modes=6)
+
+
+class RunupApp(App):
+    """Run the thesis rig up with 30 g or 66 g in the disc (and optionally an outer-race
+    spall), and read a housing accelerometer as an STFT Campbell diagram, an order map,
+    order cuts and a fixed-rate against an order spectrum."""
+
+    title = "Run-up and order tracking"
+
+    def __init__(self):
+        super().__init__()
+        self.unbalance = widgets.ToggleButtons(options=UNBALANCES, value=0.030,
+                                               description="unbalance mass", style=_STYLE)
+        self.top_speed = widgets.ToggleButtons(options=TOP_SPEEDS, value=1200.0,
+                                               description="run up to", style=_STYLE)
+        self.runup_time = widgets.ToggleButtons(options=RUNUP_TIMES, value=10.0,
+                                                description="run-up time", style=_STYLE)
+        self.defect = widgets.Checkbox(value=False, indent=False,
+                                       description="outer-race spall in bearing B",
+                                       layout=widgets.Layout(**_LAYOUT))
+        self.motor = widgets.Checkbox(value=False, indent=False,
+                                      description="motor order (≈11×) through the belt",
+                                      layout=widgets.Layout(**_LAYOUT))
+        self.housing = widgets.ToggleButtons(options=(("A (pulley end)", "A"),
+                                                      ("B (disc end)", "B")), value="B",
+                                             description="sensor on housing", style=_STYLE)
+        self.direction = widgets.ToggleButtons(options=("vertical", "horizontal"),
+                                               value="vertical", description="direction",
+                                               style=_STYLE)
+        self.segment = dropdown("STFT segment (samples)", SEGMENTS, 2048)
+        self.colour_range = slider("colour range (dB)", 60.0, 20.0, 100.0, 5.0, ".0f")
+        self.colour_range.continuous_update = False
+        self.run_button = widgets.Button(description="Run", icon="play", button_style="primary",
+                                         tooltip="simulate the run-up with these settings")
+        self.progress = widgets.IntProgress(value=0, min=0, max=100,
+                                            layout=widgets.Layout(width="12em"))
+        self.busy = widgets.HTML(value="", layout=widgets.Layout(min_height="1.6em"))
+        self.running = False
+        self.runs = 0
+        self.timings: dict[str, float] = {}
+        self.sim = None
+        self._sim_settings = None
+
+        # the defaults: an error here is a bug, not input
+        self._start("the first run")
+        try:
+            self._simulate()
+            self._stage(2, "analysing")
+            self.result = self._analyse()
+        finally:
+            self._finish()
+        self.campbell_figure = go.FigureWidget(stft_campbell_figure(self.result))
+        self.order_map_figure = go.FigureWidget(order_map_figure(self.result))
+        self.cut_figure = go.FigureWidget(order_cut_figure(self.result))
+        self.spectra_figure = go.FigureWidget(runup_spectra_figure(self.result))
+        self.progress.value = self.progress.max
+        self.progress.bar_style = "success"
+
+        for control in (self.unbalance, self.top_speed, self.runup_time, self.defect,
+                        self.motor):
+            control.observe(self._on_simulation_input, names="value")
+        for control in (self.housing, self.direction, self.segment):
+            control.observe(self._on_analysis_input, names="value")
+        self.colour_range.observe(self._on_display_input, names="value")
+        self.run_button.on_click(lambda _: self.run())
+
+        controls = widgets.VBox([
+            widgets.HTML("<b>Run-up</b> (thesis rig, 0 → top speed, linear in time; "
+                         "needs <b>Run</b>)"),
+            self.unbalance, self.top_speed, self.runup_time, self.defect, self.motor,
+            widgets.HTML("<b>Analysis</b> (of the last run, at once)"),
+            self.housing, self.direction, self.segment, self.colour_range,
+        ])
+        self.widget = widgets.VBox([
+            widgets.HTML(f"<h3 style='margin:4px 0'>{self.title}</h3>"),
+            controls,
+            widgets.HBox([self.run_button, self.progress, self.busy]),
+            self.status,
+            self.campbell_figure,
+            self.order_map_figure,
+            self.cut_figure,
+            self.spectra_figure,
+        ])
+        self._show_info(self._done_text())
+
+    # --- settings ------------------------------------------------------------------------
+    def _settings(self) -> tuple:
+        return (float(self.unbalance.value), float(self.top_speed.value),
+                float(self.runup_time.value), bool(self.defect.value), bool(self.motor.value))
+
+    def _label(self, settings=None) -> str:
+        mass, top, duration, defect, motor = settings or self._sim_settings
+        text = f"{mass * 1e3:.0f} g, 0 → {top:.0f} rpm in {duration:g} s"
+        return (text + (", outer-race spall in B" if defect else "")
+                + (", motor order" if motor else ""))
+
+    # --- progress ------------------------------------------------------------------------
+    def _stage(self, n: int, text: str) -> None:
+        self.progress.value = _STAGE_PERCENT[n]
+        self.busy.value = (f'<div class="rotorlab-busy" style="{_BUSY_STYLE}">⏳ '
+                           f"{html.escape(text)}</div>")
+
+    def _start(self, text: str) -> None:
+        self.running = True
+        self.run_button.disabled = True
+        self.run_button.description = "Running…"
+        self.run_button.icon = "hourglass-half"
+        self.progress.bar_style = "info"
+        self._stage(0, text)
+
+    def _finish(self) -> None:
+        self.running = False
+        self.busy.value = ""
+        self.run_button.disabled = False
+        self.run_button.description = "Run"
+        self.run_button.icon = "play"
+
+    # --- the computation -----------------------------------------------------------------
+    def _simulate(self):
+        """Simulate the run-up with the current settings into ``self.sim``."""
+        global _compiled
+        settings = self._settings()
+        mass, top, duration, defect, motor = settings
+        rotor, housings, nodes, _ = _rig()
+        text = f"simulating {self._label(settings)} at {FS / 1e3:g} kHz"
+        if not _compiled:
+            text = "compiling (first run only, ~10 s; cached afterwards)… then " + text
+        self._stage(0, text)
+        defects = ({nodes["bearing_b"]: [Spall("outer", SPALL["width"], SPALL["depth"],
+                                               angle=SPALL["angle"])]} if defect else None)
+        t0 = time.perf_counter()
+        sim = simulate_rotor(rotor, runup(0.0, rpm(top), duration), fs=FS,
+                             unbalance=[rig_unbalance(mass, nodes)], housings=housings,
+                             defects=defects, motor=rig_motor() if motor else None,
+                             progress=self._on_simulation_progress)
+        self.timings = {"simulation": time.perf_counter() - t0}
+        _compiled = True
+        self.sim, self._sim_settings = sim, settings
+        self._stage(1, "simulated")
+        return sim
+
+    def _on_simulation_progress(self, fraction: float) -> None:
+        self.progress.value = int(round(_STAGE_PERCENT[1] * fraction))
+
+    def _analyse(self):
+        """Analyse the last simulation with the current analysis settings."""
+        t0 = time.perf_counter()
+        top = self._sim_settings[1]
+        result = runup_analysis(self.sim, bearing=bearing("6206"),
+                                sensor=(self.housing.value, self.direction.value),
+                                nperseg=int(self.segment.value), label=self._label(),
+                                natural_frequencies=_campbell(top))
+        self.timings["analysis"] = time.perf_counter() - t0
+        return result
+
+    def _draw(self, result):
+        t0 = time.perf_counter()
+        rng = float(self.colour_range.value)
+        with self.campbell_figure.batch_update():
+            stft_campbell_figure(result, dynamic_range_db=rng, fig=self.campbell_figure)
+        with self.order_map_figure.batch_update():
+            order_map_figure(result, dynamic_range_db=rng, fig=self.order_map_figure)
+        with self.cut_figure.batch_update():
+            order_cut_figure(result, fig=self.cut_figure)
+        with self.spectra_figure.batch_update():
+            runup_spectra_figure(result, fig=self.spectra_figure)
+        self.timings["figures"] = time.perf_counter() - t0
+        return True
+
+    def _simulate_and_analyse(self):
+        self._simulate()
+        self._stage(2, "analysing: STFT, order tracking, spectra")
+        return self._analyse()
+
+    def run(self):
+        """Simulate, analyse and redraw with the current settings; on failure show why and
+        keep the last plots. Returns the analysis, or None."""
+        if self.running:  # a click that arrived during a run
+            return None
+        start = time.perf_counter()
+        self._start("starting")
+        drawn = None
+        try:
+            result = self._guarded(self._simulate_and_analyse)
+            if result is not None:
+                self._stage(2, "drawing")
+                drawn = self._guarded(self._draw, result)
+            if drawn is not None:
+                self.progress.value = self.progress.max
+                self.progress.bar_style = "success"
+        finally:
+            self._finish()
+        if drawn is None:
+            self.progress.bar_style = "danger"
+            return None
+        self.timings["total"] = time.perf_counter() - start
+        self.result = result
+        self.runs += 1
+        self._show_info(self._done_text())
+        return result
+
+    def reanalyse(self):
+        """Analyse the last simulation again (sensor, STFT segment) and redraw."""
+        if self.running:
+            return None
+        result = self._guarded(self._analyse)
+        if result is None or self._guarded(self._draw, result) is None:
+            return None
+        self.result = result
+        self._show_info(self._done_text())
+        return result
+
+    # --- callbacks -----------------------------------------------------------------------
+    def _on_simulation_input(self, _change):
+        if self._settings() == self._sim_settings:
+            self._show_info(self._done_text())
+        else:
+            self._show_info(f"Settings changed ({html.escape(self._label(self._settings()))}):"
+                            " press <b>Run</b> to simulate them. The plots show "
+                            f"{html.escape(self._label())}.")
+
+    def _on_analysis_input(self, _change):
+        self.reanalyse()
+
+    def _on_display_input(self, _change):
+        if self._guarded(self._draw, self.result) is not None:
+            self._show_info(self._done_text())
+
+    # --- text ----------------------------------------------------------------------------
+    def _done_text(self) -> str:
+        t = self.timings
+        parts = [f"simulation {t.get('simulation', 0.0):.2f} s",
+                 f"analysis {t.get('analysis', 0.0):.2f} s"]
+        if "figures" in t:
+            parts.append(f"figures {t['figures']:.2f} s")
+        r = self.result
+        lo, hi = r.rpm_range
+        return (f"{html.escape(r.label)}; {r.sensor_text}, {lo:.0f}–{hi:.0f} rpm, order "
+                f"analysis above {r.min_speed * 60 / (2 * math.pi):.0f} rpm. "
+                "Computed in " + ", ".join(parts) + ".")
