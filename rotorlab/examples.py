@@ -152,11 +152,12 @@ def thesis_rig(variant: str = "improved", *, clearance: float | None = None, **p
     ``variant``: "cylindrical" / "spherical" joints at the bearings (no pulley: the thesis's
     primitive models), "ball-bearing" (two 6206 bearings linearised from their geometry,
     clearance and static load, with the tilting bushing, outer rings fixed), "improved"
-    (ball bearings on anisotropic SNL 206 housings, the pulley's mass and inertia and a
-    vertical belt spring). ``parameters`` override :data:`RIG_PARAMETERS`; ``clearance`` (m)
-    overrides the 6206's C3 clearance. Returns (rotor, torsional_model, nodes) with nodes a
-    dict of the pulley, bearing and disc node numbers. All assumed dimensions:
-    :data:`RIG_DIMENSIONS`."""
+    (ball bearings on anisotropic SNL 206 housings, the pulley's mass and inertia, a
+    vertical belt spring and the belt's pull; the bearings' loads from the nonlinear static
+    solution with all of these). ``parameters`` override :data:`RIG_PARAMETERS`;
+    ``clearance`` (m) overrides the 6206's C3 clearance. Returns (rotor, torsional_model,
+    nodes) with nodes a dict of the pulley, bearing and disc node numbers. All assumed
+    dimensions: :data:`RIG_DIMENSIONS`."""
     from . import _validate as v
     from .linear import linearise_ball_bearings
     from .materials import STEEL
