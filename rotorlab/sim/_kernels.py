@@ -459,51 +459,74 @@ def integrate_dopri5(s0, t_out, rtol, atol, h_min, p, tp, wp, dfx, wav, states, 
 #   [q (n), q̇ (n), housing (4 per bearing: xh, yh, vxh, vyh), θ]
 # Bearing parameters ``bp`` (n_b, N_PARAMS + 2·max Z) use the same indices as the bearing kernel
 # (P_M unused; P_FX/P_FY are the housing's own weight); housing data in bp[:, P_HAS_H …].
-# The ball contacts are :func:`ball_contacts`, the same as for one bearing.
+# The ball contacts are :func:`contacts_in_frame`, the same as for one bearing. ``unb`` rows
+# (length 6 + 2n), one per rotating or order force: [me (kg·m), phase (rad), order k,
+# directional (0 or 1), cos α, sin α, then the reduced force shapes of a unit x and a unit y
+# force at its node]. A row turns at k times the shaft angle with the force of an unbalance
+# me at that speed, me·(kω)²; a directional row (a motor's pull through the belt) acts along
+# α only, with the x component of that rotating force.
 
 
 @njit(cache=True, error_model="numpy")
-def rotor_rhs(t, s, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx, ds, fb, work, q, wav):
-    """Derivative of the reduced rotor on its bearings. ``unb`` rows (length 6 + 2n), one
-    per rotating or order force: [me (kg·m), phase (rad), order k, directional (0 or 1),
-    cos α, sin α, then the reduced force shapes of a unit x force and a unit y force at its
-    node]. A row turns at k times the shaft angle with the force of an unbalance me at
-    that speed, me·(kω)²; a directional row (a motor's pull through the belt) acts along α
-    only, with the x component of that rotating force. ``dfx`` (n_b, m, 4) holds each
-    bearing's spalls (rows of zero width pad it). ``fb`` (n_b, 2) receives the bearing
-    forces on the shaft; ``work`` (n,) and ``q`` (largest Z,) are scratch; ``wav`` an empty
-    (0, 4) waviness table."""
-    n = kr.shape[0]
-    n_b = bp.shape[0]
-    w, wdot = speed_at(t, tp, wp)
-    theta = s[2 * n + 4 * n_b]
-    # generalised force: constant (gravity) + unbalance − K q − (C + ωG) q̇
-    for i in range(n):
-        acc = f0[i]
-        for m in range(n):
-            acc -= kr[i, m] * s[m] + (cr[i, m] + w * gr[i, m]) * s[n + m]
-        work[i] = acc
+def _rotor_frame(t, theta0, tp, wp, ap, bp, unb, cs, sn, fu, dfx, wav, off):
+    """Everything a rotor stage needs that depends on time only, written into ``cs``, ``sn``
+    (n_b,: cosine and sine of each bearing's cage angle), ``fu`` (n_u, 2: each order force)
+    and, with defects, ``off`` (n_b, Z: each ball's profile offset). Returns θ, ω."""
+    turned, w, wdot = motion_at(t, tp, wp, ap)
+    theta = theta0 + turned
+    for b in range(bp.shape[0]):
+        cage = bp[b, P_CAGE0] + bp[b, P_KCAGE] * theta
+        cs[b] = math.cos(cage)
+        sn[b] = math.sin(cage)
+        if off is not None:
+            profile_offsets(cage, theta, bp[b], dfx[b], wav, off[b])
     for u in range(unb.shape[0]):
         order = unb[u, 2]
-        fx, fy = unbalance_force(unb[u, 0], order * theta + unb[u, 1], order * w,
-                                 order * wdot)
-        if unb[u, 3] != 0.0:
+        fx, fy = unbalance_force(unb[u, 0], order * theta + unb[u, 1], order * w, order * wdot)
+        if unb[u, 3] != 0.0:  # directional: along α only
             fy = fx * unb[u, 5]
             fx = fx * unb[u, 4]
-        for i in range(n):
-            work[i] += fx * unb[u, 6 + i] + fy * unb[u, 6 + n + i]
+        fu[u, 0] = fx
+        fu[u, 1] = fy
+    return theta, w
+
+
+@njit(cache=True, error_model="numpy")
+def _rotor_stage(s, w, cs, sn, fu, off, acc, minv_f0, kd, cd, gd, pb, pu, bp, ds, fb, q):
+    """Derivative ``ds`` of the rotor state ``s`` at a time whose frame is (ω, cs, sn, fu,
+    off): q̈ = M⁻¹f₀ − (M⁻¹K) q − (M⁻¹C + ω M⁻¹G) q̇ + M⁻¹(bearing and order forces), the
+    products with M⁻¹ formed once (``kd``, ``cd``, ``gd``, ``pb``, ``pu``). ``fb`` (n_b, 2)
+    receives the bearing forces on the shaft; ``acc`` (n,) and ``q`` (Z,) are scratch."""
+    n = kd.shape[0]
+    n_b = bp.shape[0]
     h0 = 2 * n
+    for i in range(n):
+        a = minv_f0[i]
+        for m in range(n):
+            a -= kd[i, m] * s[m] + (cd[i, m] + w * gd[i, m]) * s[n + m]
+        acc[i] = a
+    for u in range(fu.shape[0]):
+        fx = fu[u, 0]
+        fy = fu[u, 1]
+        for i in range(n):
+            acc[i] += fx * pu[u, 0, i] + fy * pu[u, 1, i]
     for b in range(n_b):
         hx = s[h0 + 4 * b]
         hy = s[h0 + 4 * b + 1]
         hvx = s[h0 + 4 * b + 2]
         hvy = s[h0 + 4 * b + 3]
-        fx, fy = ball_contacts(s[2 * b] - hx, s[2 * b + 1] - hy, s[n + 2 * b] - hvx,
-                               s[n + 2 * b + 1] - hvy, theta, bp[b], dfx[b], wav, q)
+        rx = s[2 * b] - hx
+        ry = s[2 * b + 1] - hy
+        rvx = s[n + 2 * b] - hvx
+        rvy = s[n + 2 * b + 1] - hvy
+        if off is None:
+            fx, fy = contacts_in_frame(rx, ry, rvx, rvy, cs[b], sn[b], bp[b], None, q)
+        else:
+            fx, fy = contacts_in_frame(rx, ry, rvx, rvy, cs[b], sn[b], bp[b], off[b], q)
         fb[b, 0] = fx
         fb[b, 1] = fy
-        work[2 * b] += fx
-        work[2 * b + 1] += fy
+        for i in range(n):
+            acc[i] += fx * pb[i, 2 * b] + fy * pb[i, 2 * b + 1]
         if bp[b, P_HAS_H] != 0.0:
             mh = bp[b, P_MH]
             ds[h0 + 4 * b] = hvx
@@ -517,56 +540,88 @@ def rotor_rhs(t, s, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx, ds, fb, work, q,
                 ds[h0 + 4 * b + m] = 0.0
     for i in range(n):
         ds[i] = s[n + i]
-        acc = 0.0
-        for m in range(n):
-            acc += minv[i, m] * work[m]
-        ds[n + i] = acc
+        ds[n + i] = acc[i]
     ds[2 * n + 4 * n_b] = w
 
 
 @njit(cache=True, error_model="numpy")
-def integrate_rotor_rk4(s0, t_out, n_sub, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx,
-                        states, forces, housing_acc):
-    """RK4 for the rotor on its bearings; stores the state, the bearing forces (n_t, n_b, 2)
-    and the housing accelerations (n_t, n_b, 2) at every output time."""
-    n_s = s0.shape[0]
-    n = kr.shape[0]
+def integrate_rotor(s0, theta0, t_out, n_sub, minv_f0, kd, cd, gd, pb, pu, unb, tp, wp, bp,
+                    dfx, states, forces, housing_acc):
+    """RK4 for the reduced rotor on its ball bearings, ``n_sub`` steps per output interval;
+    stores the state (n_t, n_s), the bearing forces (n_t, n_b, 2) and the housing
+    accelerations (n_t, n_b, 2) at every output time ``t_out``. As :func:`integrate_rk4`: the
+    shaft angle is prescribed, θ(t) = ``theta0`` + ∫₀ᵗ ω dt (``theta0`` the angle at t = 0,
+    so that a run continued from a later ``t_out[0]`` is the same arithmetic), stages 2 and 3
+    share their time-only frame, and the sample's derivative is the next step's first stage.
+    ``dfx`` (n_b, m, 4) the bearings' spalls, or None for perfect races (compiled apart)."""
     n_b = bp.shape[0]
+    z = int(np.max(bp[:, P_Z]))
+    if dfx is None:
+        return _rotor_loop(s0, theta0, t_out, n_sub, minv_f0, kd, cd, gd, pb, pu, unb, tp, wp,
+                           bp, dfx, None, None, states, forces, housing_acc)
+    return _rotor_loop(s0, theta0, t_out, n_sub, minv_f0, kd, cd, gd, pb, pu, unb, tp, wp, bp,
+                       dfx, np.zeros((n_b, z)), np.zeros((n_b, z)), states, forces,
+                       housing_acc)
+
+
+@njit(cache=True, error_model="numpy")
+def _rotor_loop(s0, theta0, t_out, n_sub, minv_f0, kd, cd, gd, pb, pu, unb, tp, wp, bp, dfx,
+                off_m, off_1, states, forces, housing_acc):
+    n_s = s0.shape[0]
+    n = kd.shape[0]
+    n_b = bp.shape[0]
+    n_u = unb.shape[0]
+    ap = profile_angles(tp, wp)
+    wav = np.zeros((0, 4))
     s = s0.copy()
     k1 = np.empty(n_s)
     k2 = np.empty(n_s)
     k3 = np.empty(n_s)
     k4 = np.empty(n_s)
     tmp = np.empty(n_s)
+    acc = np.empty(n)
     fb = np.empty((n_b, 2))
-    work = np.empty(n)
     q = np.empty(int(np.max(bp[:, P_Z])))
-    wav = np.zeros((0, 4))
-    rotor_rhs(t_out[0], s, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx, k1, fb, work, q, wav)
+    c1 = np.empty(n_b)
+    s1 = np.empty(n_b)
+    u1 = np.empty((n_u, 2))
+    cm = np.empty(n_b)
+    sm = np.empty(n_b)
+    um = np.empty((n_u, 2))
+    th1, w1 = _rotor_frame(t_out[0], theta0, tp, wp, ap, bp, unb, c1, s1, u1, dfx, wav, off_1)
+    s[n_s - 1] = th1
+    _rotor_stage(s, w1, c1, s1, u1, off_1, acc, minv_f0, kd, cd, gd, pb, pu, bp, k1, fb, q)
     for i in range(t_out.shape[0]):
         if i > 0:
             h = (t_out[i] - t_out[i - 1]) / n_sub
             t = t_out[i - 1]
             for sub in range(n_sub):
                 if sub > 0:
-                    rotor_rhs(t, s, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx, k1, fb, work, q,
-                              wav)
+                    _rotor_stage(s, w1, c1, s1, u1, off_1, acc, minv_f0, kd, cd, gd, pb, pu,
+                                 bp, k1, fb, q)
+                _, wm = _rotor_frame(t + 0.5 * h, theta0, tp, wp, ap, bp, unb, cm, sm, um,
+                                       dfx, wav, off_m)
+                t_end = t_out[i] if sub == n_sub - 1 else t + h
+                th1, w1 = _rotor_frame(t_end, theta0, tp, wp, ap, bp, unb, c1, s1, u1, dfx,
+                                       wav, off_1)
                 for m in range(n_s):
                     tmp[m] = s[m] + 0.5 * h * k1[m]
-                rotor_rhs(t + 0.5 * h, tmp, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx, k2, fb,
-                          work, q, wav)
+                _rotor_stage(tmp, wm, cm, sm, um, off_m, acc, minv_f0, kd, cd, gd, pb, pu, bp,
+                             k2, fb, q)
                 for m in range(n_s):
                     tmp[m] = s[m] + 0.5 * h * k2[m]
-                rotor_rhs(t + 0.5 * h, tmp, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx, k3, fb,
-                          work, q, wav)
+                _rotor_stage(tmp, wm, cm, sm, um, off_m, acc, minv_f0, kd, cd, gd, pb, pu, bp,
+                             k3, fb, q)
                 for m in range(n_s):
                     tmp[m] = s[m] + h * k3[m]
-                rotor_rhs(t + h, tmp, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx, k4, fb, work, q,
-                          wav)
-                for m in range(n_s):
+                _rotor_stage(tmp, w1, c1, s1, u1, off_1, acc, minv_f0, kd, cd, gd, pb, pu, bp,
+                             k4, fb, q)
+                for m in range(n_s - 1):
                     s[m] += h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m])
+                s[n_s - 1] = th1
                 t += h
-            rotor_rhs(t_out[i], s, minv, kr, cr, gr, f0, unb, tp, wp, bp, dfx, k1, fb, work, q, wav)
+            _rotor_stage(s, w1, c1, s1, u1, off_1, acc, minv_f0, kd, cd, gd, pb, pu, bp, k1,
+                         fb, q)
         for m in range(n_s):
             states[i, m] = s[m]
         for b in range(n_b):

@@ -264,7 +264,7 @@ def simulate_rotor(
     dfx = np.zeros((len(ball), max(1, max(len(d) for d in per_bearing)), 4))
     for b, d in enumerate(per_bearing):
         dfx[b, : len(d)] = d
-    # rows [me, phase, order, directional, cos α, sin α, x shape, y shape] (see rotor_rhs)
+    # rows [me, phase, order, directional, cos α, sin α, x shape, y shape] (see _kernels)
     rows = [(u.magnitude, u.phase, 1.0, 0.0, 1.0, 0.0, u.node) for u in items]
     if motor is not None:
         rows.append((motor.mass_radius, motor.phase, motor.order, 1.0, math.cos(motor.angle),
@@ -275,6 +275,15 @@ def simulate_rotor(
         unb[i, 6 : 6 + n] = red.shape(node, "x")
         unb[i, 6 + n :] = red.shape(node, "y")
     minv = np.linalg.inv(red.M)
+    # the products with M⁻¹, formed once: q̈ = M⁻¹f₀ − M⁻¹K q − (M⁻¹C + ω M⁻¹G) q̇ + M⁻¹F
+    kd, cd, gd = minv @ red.K, minv @ red.C, minv @ red.G
+    minv_f0 = minv @ red.gravity
+    pb = np.ascontiguousarray(minv[:, : 2 * len(ball)])  # the bearing forces act there
+    pu = np.zeros((len(rows), 2, n))
+    for i in range(len(rows)):
+        pu[i, 0] = minv @ unb[i, 6 : 6 + n]
+        pu[i, 1] = minv @ unb[i, 6 + n :]
+    spalls = dfx if any(len(d) for d in per_bearing) else None  # None: compiled without
     s0 = _static_state(red, ball, bp, housings)
     t_out = np.arange(int(round(duration * fs)) + 1) / fs
     n_sub = substeps if substeps is not None else _substeps(red, ball, fs, contact_damping)
@@ -287,16 +296,17 @@ def simulate_rotor(
     n_pieces = 1 if progress is None else int(min(PROGRESS_STEPS, max(1, t_out.size - 1)))
     edges = np.unique(np.linspace(0, t_out.size - 1, n_pieces + 1).round().astype(int))
     state = s0
+    theta0 = float(s0[-1])  # the shaft angle at t = 0; every piece counts from it
     for a, b in zip(edges[:-1], edges[1:], strict=True):
-        kern.integrate_rotor_rk4(state, t_out[a : b + 1], n_sub, minv, red.K, red.C, red.G,
-                                 red.gravity, unb, prof.times, prof.speeds, bp, dfx,
-                                 states[a : b + 1], forces[a : b + 1], hacc[a : b + 1])
+        kern.integrate_rotor(state, theta0, t_out[a : b + 1], n_sub, minv_f0, kd, cd, gd, pb,
+                             pu, unb, prof.times, prof.speeds, bp, spalls, states[a : b + 1],
+                             forces[a : b + 1], hacc[a : b + 1])
         state = states[b].copy()
         if progress is not None:
             progress(b / (t_out.size - 1))
     if t_out.size == 1:
-        kern.integrate_rotor_rk4(s0, t_out, n_sub, minv, red.K, red.C, red.G, red.gravity, unb,
-                                 prof.times, prof.speeds, bp, dfx, states, forces, hacc)
+        kern.integrate_rotor(s0, theta0, t_out, n_sub, minv_f0, kd, cd, gd, pb, pu, unb,
+                             prof.times, prof.speeds, bp, spalls, states, forces, hacc)
     elapsed = time.perf_counter() - start
     if not np.all(np.isfinite(states)):
         raise ValueError("the integration diverged: raise substeps")

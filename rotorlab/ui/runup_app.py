@@ -5,7 +5,7 @@ diagram with the shaft orders and the linear model's natural frequencies over it
 order map and order cuts, and its fixed-rate spectrum beside its order spectrum.
 
 A run is a nonlinear time simulation (numba RK4, Craig–Bampton rotor, Hertz contacts with
-clearance) at 5 kHz: a 10 s run-up takes 2–3 s here, plus the kernel's compilation
+clearance) at 5 kHz: a 10 s run-up takes 1–1.5 s here, plus the kernel's compilation
 (about 10 s, once per machine: numba caches it) the first time. The simulation settings
 (unbalance, top speed, defect, run-up time) therefore wait for the **Run** button; the
 analysis settings (sensor, STFT segment) re-analyse the last simulation at once (~0.1 s),
