@@ -107,6 +107,21 @@ def test_a_run_redraws_the_figures_and_moves_the_markers():
     assert app.result.matches.found.sum() >= 3
 
 
+def test_cage_slip_moves_the_simulated_lines_and_the_markers_with_them():
+    # 2 % slip: BPFO of a fixed outer ring scales by 0.98 (rotorlab.bearing_frequencies);
+    # the simulation's strikes and the drawn markers move together, and the lines are found
+    app = DefectSpectraApp()
+    bpfo0 = stem_frequencies(app.envelope_figure, 3)
+    app.slip.value = 2.0
+    assert app.last_error is None
+    np.testing.assert_allclose(stem_frequencies(app.envelope_figure, 3), 0.98 * bpfo0,
+                               rtol=1e-9)
+    assert app.result.frequencies.bpfo == pytest.approx(0.98 * rl.bearing_frequencies(
+        B, rl.rpm(1200)).bpfo, rel=1e-12)
+    assert app.result.matches.all_found
+    assert "cage slip 2.0 %" in app.envelope_figure.layout.title.text
+
+
 def test_thesis_preset_sets_the_controls_and_runs():
     app = DefectSpectraApp()
     app.defect.value = "ball"

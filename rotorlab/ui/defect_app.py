@@ -51,7 +51,7 @@ SAMPLING_RATES = (("10 kHz", 10000.0), ("20 kHz", 20000.0), ("40 kHz", 40000.0),
 #: bearing — the weight of shaft, disc and pulley (about 17 kg) shared by the two bearings
 #: plus the vertical belt pull; sensor noise 0.5 m/s² rms; 1 s at 20 kHz (1 Hz bins).
 THESIS_PRESET = dict(defect="outer", width=1.0, depth=10.0, angle=270.0, speed=1180.0,
-                     load=300.0, clearance=40.0, duration=1.0, fs=20000.0, noise=0.5,
+                     load=300.0, clearance=40.0, slip=0.0, duration=1.0, fs=20000.0, noise=0.5,
                      band_mode="auto", compare=True)
 
 _BUSY_STYLE = ("color:#7a4b00;background:#fff4e0;border-left:4px solid #f0a020;"
@@ -94,6 +94,9 @@ class DefectSpectraApp(App):
                                         ".4g"))
         self.clearance = _no_drag(slider("diametral clearance (µm)", 40.0, 0.0, 100.0, 1.0,
                                          ".0f"))
+        # real cages lag their rolling speed by 1–2 % (the thesis's FTF of 7.72 Hz is 1.5–2 %
+        # below the no-slip value); the simulation and the fault lines both follow it
+        self.slip = _no_drag(slider("cage slip (%)", 0.0, 0.0, 5.0, 0.1, ".1f"))
         self.duration = _no_drag(slider("record length (s)", 1.0, 0.25, 4.0, 0.25, ".2f"))
         self.fs = dropdown("sampling rate", SAMPLING_RATES, 20000.0)
         self.noise = _no_drag(slider("sensor noise (m/s² rms)", 0.5, 0.0, 20.0, 0.1, ".1f"))
@@ -135,8 +138,8 @@ class DefectSpectraApp(App):
         self._render_report()
 
         self._inputs = [self.defect, self.width, self.depth, self.angle, self.speed, self.load,
-                        self.clearance, self.duration, self.fs, self.noise, self.band_mode,
-                        self.band, self.compare]
+                        self.clearance, self.slip, self.duration, self.fs, self.noise,
+                        self.band_mode, self.band, self.compare]
         for control in self._inputs:
             control.observe(self._on_input, names="value")
         self.run_button.on_click(lambda _: self.run())
@@ -152,7 +155,7 @@ class DefectSpectraApp(App):
                          "the load zone; for the inner race and the ball it is the position "
                          "at t = 0.</small>", layout=widgets.Layout(width="30em")),
             widgets.HTML("<b>Operating point</b>"),
-            self.speed, self.load, self.clearance,
+            self.speed, self.load, self.clearance, self.slip,
             widgets.HTML("<b>Record and analysis</b>"),
             self.duration, self.fs, self.noise, self.band_mode, self.band, self.compare,
         ])
@@ -193,6 +196,8 @@ class DefectSpectraApp(App):
     def _label(self) -> str:
         op = (f"{self.speed.value:.0f} rpm, {self.load.value:.0f} N, clearance "
               f"{self.clearance.value:.0f} µm")
+        if self.slip.value > 0.0:
+            op += f", cage slip {self.slip.value:.1f} %"
         if self.defect.value == "none":
             return f"healthy {BEARING}, {op}"
         where = {"outer": "outer-race", "inner": "inner-race", "ball": "ball"}[self.defect.value]
@@ -224,10 +229,11 @@ class DefectSpectraApp(App):
 
     def _simulate(self, b, defects, speed, load, duration, fs):
         """The bearing simulated at OVERSAMPLE × ``fs`` (Hz)."""
-        return simulate_bearing(b, speed, load, duration, OVERSAMPLE * fs, defects=defects)
+        return simulate_bearing(b, speed, load, duration, OVERSAMPLE * fs, defects=defects,
+                                slip=float(self.slip.value) / 100.0)
 
     def _healthy(self, b, speed, load, duration, fs):
-        key = (b.clearance, speed, load, duration, fs)
+        key = (b.clearance, speed, load, duration, fs, float(self.slip.value))
         if self._healthy_cache is not None and self._healthy_cache[0] == key:
             return self._healthy_cache[1], True
         sim = self._simulate(b, [], speed, load, duration, fs)
@@ -335,6 +341,7 @@ class DefectSpectraApp(App):
             self.speed.value = p["speed"]
             self.load.value = p["load"]
             self.clearance.value = p["clearance"]
+            self.slip.value = p["slip"]
             self.duration.value = p["duration"]
             self.noise.value = p["noise"]
             self.band_mode.value = p["band_mode"]
