@@ -204,6 +204,12 @@ def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
     return dataclasses.replace(rotor, supports=tuple(supports))
 
 
+#: Secant steps before Newton: enough to bring every journal out to its races (Newton then
+#: converges quadratically); more only cost time (each is a static solve and a load
+#: distribution per bearing).
+SECANT_STEPS = 3
+
+
 def _secant_start(rotor, supports, indices, links, series, weights, extra_loads, asm,
                   position):
     """A starting point for Newton: each ball bearing replaced by its secant stiffness
@@ -215,7 +221,7 @@ def _secant_start(rotor, supports, indices, links, series, weights, extra_loads,
 
     secant = {i: 1e8 for i in indices}  # N/m, the order of a small bearing's stiffness
     q_trial = None
-    for it in range(12):
+    for it in range(SECANT_STEPS):
         trial = list(supports)
         for i in indices:
             s = supports[i]
