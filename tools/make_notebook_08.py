@@ -178,16 +178,17 @@ Compare with the thesis's Figs. 6.10 (measured) and 6.11 (simulated), 30 g to 12
 
 * the **1×** line is there from the start and grows steeply with speed: the unbalance force
   grows as Ω², and an accelerometer reads ω² × the displacement;
-* the **first bending modes** (the dashed lines near 21 and 29 Hz here) light up where the
+* the **first bending modes** (the dashed lines near 27 and 31 Hz here) light up where the
   low orders cross them, as the thesis notes ("the first bending modes are dominant at lower
   rotational speeds" in the simulation);
-* the **second bending pair** (dashed, 150–185 Hz) splits with speed, and the higher orders
+* the **second bending pair** (dashed, 155–190 Hz) splits with speed, and the higher orders
   (7×, 8×, 9×, …) crossing it give the strongest spots above 1000 rpm;
 * the **BPFO order** (red) carries the varying-compliance excitation of the healthy bearings,
   weak as in the thesis ("not very significant as the bearings used can be considered defect
   free");
 * the **11× line** of the measured diagrams, the AC motor through the ≈ 11 : 1 belt, is not in
-  the model (nor in the thesis's simulation).
+  these runs (nor in the thesis's simulation); `simulate_rotor(..., motor=rig_motor())` adds
+  it as an order force along the belt (the app's "motor order" box).
 
 The 66 g diagram (thesis Figs. 6.12, 6.13: the caption of 6.13 says 30 g, it is the 66 g case)
 is brighter everywhere, most at 1× and 2×:
@@ -316,7 +317,7 @@ for n in (512, 8192):
 ```
 
 512 samples (0.1 s, 9.8 Hz bins) follow the sweep but blur lines closer than about 20 Hz: the
-second bending pair, 17 Hz apart at standstill in this model, merges at low speed. 8192
+second bending pair, 8 Hz apart at standstill in this model, merges at low speed. 8192
 samples (1.6 s, 0.6 Hz bins) resolve it at every speed, but the 9× line sweeps 29 Hz in 1.6 s and smears over 48 bins. To see
 the splitting you want bins a few Hz wide *and* a sweep within a segment below one bin, i.e.
 a run-up slow enough that $k\,\dot f\,T_{seg} < 1/T_{seg}$.
@@ -324,7 +325,7 @@ a run-up slow enough that $k\,\dot f\,T_{seg} < 1/T_{seg}$.
 </details>
 
 **Exercise 2: linear or not?** Repeat §5.1 with the sensor on housing A (`sensor=("A",
-"vertical")`). Is the range of linearity the same? Why should it be, if it is set by the
+"vertical")`). Is the range of linearity the same? Should it be, if it is set by the
 bearings and not by the sensor?
 
 <details><summary>Solution</summary>
@@ -335,8 +336,12 @@ a66 = runup_analysis(sims["66 g"], bearing=B6206, sensor=("A", "vertical")).cuts
 print(np.round(a66.amplitude / a30.amplitude, 1))
 ```
 
-Close to 2.2 at low speed and drifting above it with speed, as on housing B: the
-nonlinearity is the nearly unloaded bearing A, a property of the system, not of the sensor.
+Not the same. On housing A the ratio scatters at low speed (about 3.8 below 500 rpm, 1.5 up
+to 800 rpm) and settles at 2.2 above; on housing B it is 2.1–2.2 throughout. The 1× at A is
+weak, and bearing A, which carries only about 14 N, rattles in its clearance under the
+rotating load: content that does not scale with the unbalance, and that the sensor on A hears
+first. How linear a run-up looks depends on where the sensor sits, because the nonlinearity
+sits in one bearing.
 
 </details>
 
