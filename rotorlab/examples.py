@@ -158,6 +158,13 @@ def thesis_rig(variant: str = "improved", *, clearance: float | None = None, **p
     ``clearance`` (m) overrides the 6206's C3 clearance. Returns (rotor, torsional_model,
     nodes) with nodes a dict of the pulley, bearing and disc node numbers. All assumed
     dimensions: :data:`RIG_DIMENSIONS`."""
+    return _thesis_rig(variant, clearance, parameters, on_housings=True)
+
+
+def _thesis_rig(variant, clearance, parameters, *, on_housings):
+    """:func:`thesis_rig`; with ``on_housings`` False the improved rig keeps its two
+    BallBearingSupport (loads solved with the housings) instead of housing-mounted linear
+    bearings: the rotor :func:`thesis_rig_for_simulation` needs, from the same solution."""
     from . import _validate as v
     from .linear import linearise_ball_bearings
     from .materials import STEEL
@@ -205,6 +212,9 @@ def thesis_rig(variant: str = "improved", *, clearance: float | None = None, **p
     # move the load split (the run-up's nonlinear static state must find the same loads)
     housing = (par["housing_kx"], par["housing_ky"], dim["housing_mass"])
     rotor = linearise_ball_bearings(rotor, housings={n_a: housing, n_b: housing})
+    belt_torsion = par["belt_stiffness"] * 0.150**2  # belt spring at the pulley radius
+    if not on_housings:
+        return rotor, TorsionalModel(rotor, springs={0: belt_torsion}), nodes
     final = []
     for s in rotor.supports:
         if isinstance(s, BallBearingSupport):
@@ -213,7 +223,6 @@ def thesis_rig(variant: str = "improved", *, clearance: float | None = None, **p
         else:
             final.append(s)
     rotor = rotor.with_supports(final)
-    belt_torsion = par["belt_stiffness"] * 0.150**2  # belt spring at the pulley radius
     return rotor, TorsionalModel(rotor, springs={0: belt_torsion}), nodes
 
 
@@ -253,26 +262,16 @@ def thesis_rig_for_simulation(**parameters):
     :class:`BallBearingSupport` bearings (static loads set), the pulley and the belt, and the
     {node: HousingModel} of the two SNL 206 housings. Returns (rotor, housings, nodes).
     The parameters default to the updated ones, :data:`RIG_FITTED`."""
-    parameters = {**RIG_FITTED, **parameters}
-    from .linear import linearise_ball_bearings
-    from .rotor import Belt
-    from .rotor.supports import BallBearingSupport, Housing
     from .sim.pack import HousingModel
 
+    parameters = {**RIG_FITTED, **parameters}
     par = {**RIG_PARAMETERS, **parameters}
-    improved, _, nodes = thesis_rig("improved", **parameters)
-    b6206 = bearing("6206")
-    housings = {s.node: HousingModel(s.mass, s.kxx, s.kyy,
-                                     0.02 * 2 * (s.kxx * s.mass) ** 0.5,  # 2 % damping
-                                     0.02 * 2 * (s.kyy * s.mass) ** 0.5)
-                for s in improved.supports if isinstance(s, Housing)}
-    supports = [BallBearingSupport(node, b6206, tilt_stiffness=par["tilt_stiffness"])
-                for node in housings] + [s for s in improved.supports if isinstance(s, Belt)]
-    # static loads of the bearings with the pulley, the belt and the housings (as in
-    # thesis_rig): they set the linearised stiffness used to choose the time step
-    rotor = linearise_ball_bearings(improved.with_supports(supports),
-                                    housings={n: (h.kx, h.ky, h.mass)
-                                              for n, h in housings.items()})
+    # the same static solution as thesis_rig("improved"): the bearings keep their loads
+    rotor, _, nodes = _thesis_rig("improved", None, parameters, on_housings=False)
+    mass, kx, ky = RIG_DIMENSIONS["housing_mass"], par["housing_kx"], par["housing_ky"]
+    damping = (0.02 * 2 * (kx * mass) ** 0.5, 0.02 * 2 * (ky * mass) ** 0.5)  # 2 % of critical
+    housings = {nodes[name]: HousingModel(mass, kx, ky, *damping)
+                for name in ("bearing_a", "bearing_b")}
     return rotor, housings, nodes
 
 

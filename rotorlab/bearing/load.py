@@ -236,3 +236,67 @@ def _newton_step(jac, r, d, bearing):
         gap = max(0.5 * abs(bearing.clearance), 1e-6)
         step = step + 0.1 * gap * push / _norm(push)
     return step
+
+
+def solve_contact_statics(stiffness, load, links, start, *, max_iter: int = 100,
+                          rtol: float = 1e-10):
+    """Static equilibrium of a linear structure joined to ball bearings: K q = f + Σ F_b(q).
+
+    stiffness (n, n) N/m and load (n,) N of the linear part; ``links`` a list of
+    (bearing, shaft, ground): the inner ring moves with the two DOFs ``shaft`` (indices of
+    x, y), the outer ring with ``ground`` (two indices, e.g. a housing) or stands still
+    (None); ``start`` (n,) the first guess, which should put the journals at their races.
+    Newton's method with the analytic contact Jacobians (:func:`contact_forces`, clearance
+    included) and a backtracking line search. Returns (q (n,), the ball forces on each
+    shaft (n_links, 2) in N); raises ValueError when it does not converge."""
+    K = np.asarray(stiffness, dtype=float)
+    f = np.asarray(load, dtype=float)
+
+    def residual(q):
+        r = f - K @ q
+        jac = -K.copy()
+        forces = np.zeros((len(links), 2))
+        for k, (bearing, shaft, ground) in enumerate(links):
+            rel = q[shaft] - (q[ground] if ground is not None else 0.0)
+            force, jb, *_ = contact_forces(bearing, rel)
+            forces[k] = force[:2]
+            jb = jb[:2, :2]
+            r[shaft] += force[:2]
+            jac[np.ix_(shaft, shaft)] += jb
+            if ground is not None:
+                r[ground] -= force[:2]
+                jac[np.ix_(shaft, ground)] -= jb
+                jac[np.ix_(ground, shaft)] -= jb
+                jac[np.ix_(ground, ground)] += jb
+        return r, jac, forces
+
+    # a journal inside its clearance has no contact stiffness, and a structure held only by
+    # such bearings no stiffness at all: a weak spring (1 kN/m, far below any contact) in
+    # the step's Jacobian keeps it defined and points it towards the races
+    soft = np.zeros_like(K)
+    for _, shaft, ground in links:
+        soft[shaft, shaft] += 1e3
+        if ground is not None:
+            soft[ground, ground] += 1e3
+            soft[shaft, ground] -= 1e3
+            soft[ground, shaft] -= 1e3
+    scale = max(float(np.linalg.norm(f)), 1.0)
+    q = np.array(start, dtype=float)
+    r, jac, forces = residual(q)
+    for _ in range(max_iter):
+        if np.linalg.norm(r) <= rtol * scale:
+            return q, forces
+        step = np.linalg.lstsq(jac - soft, r, rcond=None)[0]
+        # backtracking: the contact law is stiffening and has a kink at the clearance
+        t = 1.0
+        for _ in range(30):
+            trial = q - t * step
+            r_new, jac_new, forces_new = residual(trial)
+            if np.linalg.norm(r_new) < np.linalg.norm(r):
+                break
+            t *= 0.5
+        q, r, jac, forces = trial, r_new, jac_new, forces_new
+    if np.linalg.norm(r) <= rtol * scale:
+        return q, forces
+    raise ValueError(f"the static solution with the ball bearings did not converge in "
+                     f"{max_iter} Newton steps (residual {np.linalg.norm(r):.3g} N)")

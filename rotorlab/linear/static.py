@@ -95,7 +95,7 @@ def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
     returned supports carry their loads; their dynamic stiffness is the tangent one at that
     load. A bearing that the solution leaves unloaded (its journal floating in the
     clearance) gets load (0, 0) and no stiffness, with a warning naming it."""
-    from ..bearing.load import contact_forces
+    from ..bearing.load import solve_contact_statics
 
     rotor = check_rotor(rotor)
     indices = [i for i, s in enumerate(rotor.supports) if isinstance(s, BallBearingSupport)]
@@ -142,54 +142,13 @@ def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
             else None
         links.append((i, shaft, ground))
 
-    def residual(q):
-        r = f - K @ q
-        jac = -K.copy()
-        forces = {}
-        for i, shaft, ground in links:
-            rel = q[shaft] - (q[ground] if ground is not None else 0.0)
-            force, jb, *_ = contact_forces(supports[i].bearing, rel)
-            forces[i] = force[:2]
-            jb = jb[:2, :2]
-            r[shaft] += force[:2]
-            jac[np.ix_(shaft, shaft)] += jb
-            if ground is not None:
-                r[ground] -= force[:2]
-                jac[np.ix_(shaft, ground)] -= jb
-                jac[np.ix_(ground, shaft)] -= jb
-                jac[np.ix_(ground, ground)] += jb
-        return r, jac, forces
-
-    q = _secant_start(rotor, supports, indices, links, series, weights, extra_loads, asm,
-                      position)
-    soft = np.zeros_like(K)
-    for _, shaft, ground in links:
-        soft[shaft, shaft] += 1e3
-        if ground is not None:
-            soft[ground, ground] += 1e3
-            soft[shaft, ground] -= 1e3
-            soft[ground, shaft] -= 1e3
+    start = _secant_start(rotor, supports, indices, links, series, weights, extra_loads, asm,
+                          position)
+    _, ball_forces = solve_contact_statics(
+        K, f, [(supports[i].bearing, shaft, ground) for i, shaft, ground in links], start,
+        max_iter=max_iter, rtol=rtol)
+    forces = {i: ball_forces[k] for k, (i, _, _) in enumerate(links)}
     scale = max(float(np.linalg.norm(f)), 1.0)
-    r, jac, forces = residual(q)
-    for _ in range(max_iter):
-        if np.linalg.norm(r) <= rtol * scale:
-            break
-        # a journal inside its clearance has no contact stiffness, and a shaft held only by
-        # such bearings no stiffness at all: a weak spring (1 kN/m, far below any contact)
-        # in the step's Jacobian keeps it defined and points it towards the races
-        step = np.linalg.lstsq(jac - soft, r, rcond=None)[0]
-        # backtracking: the contact law is stiffening and has a kink at the clearance
-        t = 1.0
-        for _ in range(30):
-            trial_q = q - t * step
-            r_new, jac_new, forces_new = residual(trial_q)
-            if np.linalg.norm(r_new) < np.linalg.norm(r):
-                break
-            t *= 0.5
-        q, r, jac, forces = trial_q, r_new, jac_new, forces_new
-    else:
-        raise ValueError(f"linearise_ball_bearings: the static solution did not converge in "
-                         f"{max_iter} Newton steps (residual {np.linalg.norm(r):.3g} N)")
     loads = {}
     for i, _, _ in links:
         loads[i] = -forces[i]  # the shaft's load on the bearing

@@ -51,14 +51,23 @@ TWO_PI = 2.0 * math.pi
 
 
 @njit(cache=True, error_model="numpy")
-def speed_at(t, tp, wp):
-    """ω(t) and dω/dt of a piecewise-linear profile (constant after the last point)."""
+def _segment(t, tp):
+    """Index of the profile segment that holds t (the last one past the end)."""
     n = tp.shape[0]
     if n == 1 or t >= tp[n - 1]:
-        return wp[n - 1], 0.0
+        return n - 1
     i = 0
     while i < n - 2 and t >= tp[i + 1]:
         i += 1
+    return i
+
+
+@njit(cache=True, error_model="numpy")
+def speed_at(t, tp, wp):
+    """ω(t) and dω/dt of a piecewise-linear profile (constant after the last point)."""
+    i = _segment(t, tp)
+    if i == tp.shape[0] - 1:
+        return wp[i], 0.0
     slope = (wp[i + 1] - wp[i]) / (tp[i + 1] - tp[i])
     return wp[i] + slope * (t - tp[i]), slope
 
@@ -243,14 +252,11 @@ def profile_angles(tp, wp):
 def motion_at(t, tp, wp, ap):
     """Shaft angle turned since t = 0 (rad), ω (rad/s) and dω/dt (rad/s²) at time t, exact
     for the piecewise-linear profile (``ap`` from :func:`profile_angles`)."""
-    n = tp.shape[0]
-    if n == 1 or t >= tp[n - 1]:
-        return ap[n - 1] + wp[n - 1] * (t - tp[n - 1]), wp[n - 1], 0.0
-    i = 0
-    while i < n - 2 and t >= tp[i + 1]:
-        i += 1
-    slope = (wp[i + 1] - wp[i]) / (tp[i + 1] - tp[i])
+    i = _segment(t, tp)
     dt = t - tp[i]
+    if i == tp.shape[0] - 1:
+        return ap[i] + wp[i] * dt, wp[i], 0.0
+    slope = (wp[i + 1] - wp[i]) / (tp[i + 1] - tp[i])
     return ap[i] + (wp[i] + 0.5 * slope * dt) * dt, wp[i] + slope * dt, slope
 
 

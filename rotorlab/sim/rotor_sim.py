@@ -17,7 +17,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from .. import _validate as v
-from ..bearing.load import contact_forces
+from ..bearing.load import solve_contact_statics
 from ..rotor.components import Unbalance
 from ..rotor.model import GRAVITY, Rotor
 from ..rotor.supports import BallBearingSupport, LinearBearing
@@ -294,19 +294,18 @@ def simulate_rotor(
     # with a progress callback the run goes in pieces, each starting from the state the last
     # one ended in (the same arithmetic: the results do not change)
     n_pieces = 1 if progress is None else int(min(PROGRESS_STEPS, max(1, t_out.size - 1)))
+    # piece edges (sample indices); a single sample is one piece from 0 to 0
     edges = np.unique(np.linspace(0, t_out.size - 1, n_pieces + 1).round().astype(int))
-    state = s0
+    edges = edges if edges.size > 1 else np.array([0, 0])
     theta0 = float(s0[-1])  # the shaft angle at t = 0; every piece counts from it
+    state = s0
     for a, b in zip(edges[:-1], edges[1:], strict=True):
         kern.integrate_rotor(state, theta0, t_out[a : b + 1], n_sub, minv_f0, kd, cd, gd, pb,
                              pu, unb, prof.times, prof.speeds, bp, spalls, states[a : b + 1],
                              forces[a : b + 1], hacc[a : b + 1])
         state = states[b].copy()
         if progress is not None:
-            progress(b / (t_out.size - 1))
-    if t_out.size == 1:
-        kern.integrate_rotor(s0, theta0, t_out, n_sub, minv_f0, kd, cd, gd, pb, pu, unb,
-                             prof.times, prof.speeds, bp, spalls, states, forces, hacc)
+            progress(b / (t_out.size - 1) if t_out.size > 1 else 1.0)
     elapsed = time.perf_counter() - start
     if not np.all(np.isfinite(states)):
         raise ValueError("the integration diverged: raise substeps")
@@ -328,34 +327,19 @@ def _static_state(red, ball, bp, housings):
         h = housings[ball[b].node]
         kh[2 * i, 2 * i], kh[2 * i + 1, 2 * i + 1] = h.kx, h.ky
         wh[2 * i + 1] = -h.mass * GRAVITY
-    # start: the bearings as stiff linear springs
+    # the reduced rotor and the housings' springs as one linear structure, the ball bearings
+    # between them (the same Newton as rotorlab.linear.linearise_ball_bearings), started
+    # from the bearings as stiff linear springs
+    stiffness = np.zeros((n + nh, n + nh))
+    stiffness[:n, :n] = red.K
+    stiffness[n:, n:] = kh
     guess = red.K + np.diag(np.r_[np.full(2 * nb, 1e8), np.zeros(n - 2 * nb)])
-    x = np.r_[np.linalg.solve(guess, red.gravity), np.zeros(nh)]
-    scale = max(np.linalg.norm(red.gravity), 1.0)
-    for _ in range(100):
-        q, hd = x[:n], x[n:]
-        res = np.r_[red.gravity - red.K @ q, wh - kh @ hd]
-        jac = np.zeros((n + nh, n + nh))
-        jac[:n, :n] = -red.K
-        jac[n:, n:] = -kh
-        for b, sup in enumerate(ball):
-            rel = q[2 * b : 2 * b + 2].copy()
-            hi = housed.index(b) if b in housed else None
-            if hi is not None:
-                rel -= hd[2 * hi : 2 * hi + 2]
-            f, j, *_ = contact_forces(sup.bearing, rel)
-            qb = slice(2 * b, 2 * b + 2)
-            res[qb] += f[:2]
-            jac[qb, qb] += j[:2, :2]
-            if hi is not None:
-                hb = slice(n + 2 * hi, n + 2 * hi + 2)
-                res[hb] -= f[:2]
-                jac[qb, hb] -= j[:2, :2]
-                jac[hb, qb] -= j[:2, :2]
-                jac[hb, hb] += j[:2, :2]
-        if np.linalg.norm(res) <= 1e-9 * scale:
-            break
-        x = x - np.linalg.lstsq(jac, res, rcond=None)[0]
+    start = np.r_[np.linalg.solve(guess, red.gravity), np.zeros(nh)]
+    links = []
+    for b, sup in enumerate(ball):
+        ground = [n + 2 * housed.index(b), n + 2 * housed.index(b) + 1] if b in housed else None
+        links.append((sup.bearing, [2 * b, 2 * b + 1], ground))
+    x, _ = solve_contact_statics(stiffness, np.r_[red.gravity, wh], links, start, rtol=1e-9)
     s0 = np.zeros(2 * n + 4 * nb + 1)
     s0[:n] = x[:n]
     for i, b in enumerate(housed):
