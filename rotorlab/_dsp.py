@@ -6,6 +6,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.signal as sps
 
+from . import _validate as v
+
 
 def anti_alias_decimate(x: np.ndarray, q: int, axis: int = -1) -> np.ndarray:
     """Keep every ``q``-th sample of ``x`` along ``axis`` after a zero-phase FIR low-pass at
@@ -14,17 +16,20 @@ def anti_alias_decimate(x: np.ndarray, q: int, axis: int = -1) -> np.ndarray:
     ends are extended by odd reflection over 3 filter lengths, as scipy's ``filtfilt`` does.
     The forward–backward pair is applied as one FFT convolution. The output has ⌈n/q⌉
     samples along ``axis``, at ``x[::q]``'s instants. ``q = 1`` returns ``x`` unchanged."""
-    if isinstance(q, bool) or not float(q).is_integer() or q < 1:
-        raise ValueError(f"decimate={q!r}: it must be an integer >= 1")
-    q = int(q)
+    q = v.integer("q", q, 1, 10_000)
     if q == 1:
         return x
-    x = np.moveaxis(np.asarray(x, dtype=float), axis, -1)
+    x = v.real_array("x", x)
+    if x.ndim == 0:
+        raise ValueError("x must be an array with a time axis, got a scalar")
+    axis = v.integer("axis", axis, -x.ndim, x.ndim - 1)
+    x = np.moveaxis(x, axis, -1)
     taps = sps.firwin(40 * q + 1, 0.8 / q)
     both_ways = np.convolve(taps, taps[::-1])  # forward then backward: zero phase, |H|²
     pad = min(3 * taps.size, x.shape[-1] - 1)
     if pad < 1:
-        raise ValueError(f"{x.shape[-1]} samples are too few to decimate by {q}")
+        raise ValueError(f"x has {x.shape[-1]} samples along axis {axis}: too few to decimate "
+                         f"by q={q} (at least 2 are needed)")
     head = 2.0 * x[..., :1] - x[..., pad:0:-1]
     tail = 2.0 * x[..., -1:] - x[..., -2:-pad - 2:-1]
     extended = np.concatenate([head, x, tail], axis=-1)

@@ -4,19 +4,21 @@
     Serve the app notebooks with Voilà as offline browser apps (gallery: ``index.ipynb``).
 ``rotorlab bench [--quick]``
     Run ``tests/benchmarks/bench_*.py`` of the repository in the current directory and print
-    one table.
+    one table. ``rotorlab bench --load N [N ...]`` runs ``tests/benchmarks/load_test.py``.
 ``rotorlab --version``
 
 Only the standard library is imported here: the console script must start fast, and Voilà
-runs in a child process (``python -m voila``) so that Ctrl-C and tests can stop it cleanly.
+runs in a child process (``python -m rotorlab._server``, Voilà with gzip and warm kernels) so that Ctrl-C and tests can stop it cleanly.
 """
 
 from __future__ import annotations
 
 import argparse
+import filecmp
 import importlib.util
 import inspect
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -76,17 +78,12 @@ def resolve_apps_dir(path: str | None) -> Path:
     raise CliError(f"rotorlab serve: no apps folder ({tried} does not exist); pass PATH")
 
 
-def default_numba_cache_dir() -> Path:
-    """A writable cache folder for numba's compiled kernels, preferring the user cache dir.
-
-    Without one, importing jitted code fails when the package folder is read-only
-    ("cannot cache function ... no locator"); with one, every new kernel loads the kernels
-    compiled by the previous ones instead of compiling again.
-    """
+def user_cache_dir(name: str) -> Path:
+    """A writable folder ``name`` in the user's cache dir (else in the temporary dir)."""
     base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
     candidates = [
-        Path(base) / "rotorlab" / "numba",
-        Path(tempfile.gettempdir()) / f"rotorlab-numba-{os.getuid()}",
+        Path(base) / "rotorlab" / name,
+        Path(tempfile.gettempdir()) / f"rotorlab-{name}-{os.getuid()}",
     ]
     for folder in candidates:
         try:
@@ -95,58 +92,69 @@ def default_numba_cache_dir() -> Path:
             continue
         if os.access(folder, os.W_OK):
             return folder
-    raise CliError("rotorlab: no writable folder for NUMBA_CACHE_DIR; set it explicitly")
+    raise CliError(f"rotorlab: no writable folder for its {name} cache")
+
+
+def default_numba_cache_dir() -> Path:
+    """A writable cache folder for numba's compiled kernels, preferring the user cache dir.
+
+    Without one, importing jitted code fails when the package folder is read-only
+    ("cannot cache function ... no locator"); with one, every new kernel loads the kernels
+    compiled by the previous ones instead of compiling again.
+    """
+    return user_cache_dir("numba")
+
+
+# --------------------------------------------------------------------------- static files
+
+PLOTLY_BUNDLE_FILE = "plotly-widget.js"
+PLOTLY_BUNDLE_ENV = "ROTORLAB_PLOTLY_BUNDLE"  # read by rotorlab.ui._figure in each kernel
+
+
+def plotly_widget_bundle() -> tuple[Path, str]:
+    """(path, version) of plotly's own FigureWidget JavaScript, found without importing
+    plotly (the console script must start fast)."""
+    from importlib.metadata import version
+
+    spec = importlib.util.find_spec("plotly")
+    if spec is None or spec.origin is None:
+        raise CliError("rotorlab serve: plotly is not installed")
+    bundle = Path(spec.origin).parent / "package_data" / "widgetbundle.js"
+    if not bundle.is_file():
+        raise CliError(f"rotorlab serve: plotly's widget bundle is missing ({bundle})")
+    return bundle, version("plotly")
+
+
+def static_files_root() -> tuple[Path, str]:
+    """A Jupyter data folder holding ``voila/templates/rotorlab/static/plotly-widget.js``,
+    a copy of plotly's widget bundle, and that file's URL relative to the Voilà base URL.
+
+    Voilà serves a template's ``static/`` files as ordinary files (ETag; a ``?v=`` query makes
+    them cacheable for good), so the ~5 MB of plotly.js cross the network once per browser
+    instead of once per figure and page view. The link lives outside the package, whose
+    folder may be read-only, and follows the installed plotly (its version is in the URL; the
+    copy is renewed when plotly's file changes).
+    """
+    bundle, plotly_version = plotly_widget_bundle()
+    root = user_cache_dir("jupyter")
+    static = root / "voila" / "templates" / TEMPLATE_NAME / "static"
+    static.mkdir(parents=True, exist_ok=True)
+    target = static / PLOTLY_BUNDLE_FILE
+    if not (target.is_file() and filecmp.cmp(bundle, target, shallow=True)):
+        # a copy, not a link: tornado serves no link that leaves the static folder
+        tmp = static / f".{PLOTLY_BUNDLE_FILE}.{os.getpid()}"
+        shutil.copy2(bundle, tmp)
+        tmp.replace(target)  # atomic: a server already running never sees half a file
+    return root, f"templates/{TEMPLATE_NAME}/static/{PLOTLY_BUNDLE_FILE}?v={plotly_version}"
 
 
 # --------------------------------------------------------------------------- kernels
 
-KERNEL_MANAGER = "PoolAwareKernelManager"
-
-
-def __getattr__(name: str):
-    """``rotorlab.cli.PoolAwareKernelManager``, built when Voilà imports it by name.
-
-    Built lazily because jupyter_server is far too heavy to import for ``rotorlab --version``.
-    """
-    if name == KERNEL_MANAGER:
-        cls = _build_pool_aware_kernel_manager()
-        globals()[name] = cls
-        return cls
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def _build_pool_aware_kernel_manager():
-    from jupyter_server._tz import utcnow
-    from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
-
-    class PoolAwareKernelManager(AsyncMappingKernelManager):
-        """Culling that counts waiting in Voilà's preheated pool as activity.
-
-        Voilà shields pooled kernels from the culler, but a kernel handed to a page keeps the
-        idle time it gathered in the pool, and has no connection until the page's scripts
-        have loaded. A cull pass in those seconds shuts it down and the page never renders
-        ("Kernel does not exist"). Touching pooled kernels on every pass leaves a handed-out
-        kernel at least cull_idle_timeout - cull_interval seconds to get its connection.
-        Reads Voilà's private ``_pools`` (voila is pinned < 0.6).
-        """
-
-        async def cull_kernels(self):
-            now = utcnow()
-            for kernel_id in self._pooled_kernel_ids():
-                kernel = self._kernels.get(kernel_id)
-                if kernel is not None:
-                    kernel.last_activity = now
-            await super().cull_kernels()
-
-        def _pooled_kernel_ids(self):
-            for pool in getattr(self, "_pools", {}).values():
-                for task in list(pool):
-                    if task.done() and not task.cancelled() and task.exception() is None:
-                        yield task.result().get("kernel_id")
-
-    PoolAwareKernelManager.__module__ = "rotorlab.cli"
-    PoolAwareKernelManager.__qualname__ = KERNEL_MANAGER
-    return PoolAwareKernelManager
+# Imported by Voilà by name, in the server process only (jupyter_server is far too heavy to
+# import for ``rotorlab --version``).
+KERNEL_MANAGER = "rotorlab._server.WarmKernelManager"
+DEFAULT_WARM_KERNELS = 2
+MAX_WARM_KERNELS = 16
 
 
 # --------------------------------------------------------------------------- serve
@@ -173,8 +181,12 @@ def claim_port(port: int) -> int:
 
 
 def voila_environment() -> dict[str, str]:
+    """The server's environment (its kernels inherit it): the template and the static
+    plotly bundle on the Jupyter data path, the bundle's URL, numba's cache folder."""
     env = dict(os.environ)
-    jupyter_path = [str(template_root())]
+    static_root, bundle_url = static_files_root()
+    jupyter_path = [str(template_root()), str(static_root)]
+    env[PLOTLY_BUNDLE_ENV] = bundle_url
     if env.get("JUPYTER_PATH"):
         jupyter_path.append(env["JUPYTER_PATH"])
     env["JUPYTER_PATH"] = os.pathsep.join(jupyter_path)
@@ -183,22 +195,25 @@ def voila_environment() -> dict[str, str]:
     return env
 
 
-def voila_command(apps_dir: Path, port: int, cull_interval: int, cull_idle_timeout: int):
+def voila_command(apps_dir: Path, port: int, cull_interval: int, cull_idle_timeout: int,
+                  warm_kernels: int = DEFAULT_WARM_KERNELS):
     return [
-        sys.executable, "-m", "voila", str(apps_dir),
+        # Voilà with gzip and warm kernels (rotorlab._server)
+        sys.executable, "-m", "rotorlab._server", str(apps_dir),
         "--no-browser",  # rotorlab opens the gallery itself, once the server answers
         f"--port={port}",
         "--Voila.port_retries=0",  # never drift to another port than the one printed
         f"--Voila.ip={HOST}",
         f"--template={TEMPLATE_NAME}",
-        # One kernel per notebook is started and the notebook executed before anyone asks:
-        # first render drops from 5-7 s to ~2-3 s (Voilà preheats every notebook in the folder).
-        "--preheat_kernel=True",
-        "--pool_size=1",
-        # Not __name__: under `python -m rotorlab.cli` that is "__main__".
-        f"--VoilaConfiguration.multi_kernel_manager_class=rotorlab.cli.{KERNEL_MANAGER}",
+        # A small pool of warm generic kernels serves every app (rotorlab._server), not
+        # Voilà's preheating, which executes every notebook of the folder in its own kernel.
+        f"--VoilaConfiguration.multi_kernel_manager_class={KERNEL_MANAGER}",
+        f"--WarmKernelManager.warm_kernels={warm_kernels}",
         f"--MappingKernelManager.cull_interval={cull_interval}",
         f"--MappingKernelManager.cull_idle_timeout={cull_idle_timeout}",
+        # plotly's JupyterLab extension renders static figures (4.8 MB of JavaScript): the apps
+        # show FigureWidgets only, whose JavaScript comes as a static file (rotorlab.ui._figure)
+        "--VoilaConfiguration.extension_denylist=jupyterlab-plotly",
     ]  # fmt: skip
 
 
@@ -246,7 +261,7 @@ def check_culling(cull_interval: int, cull_idle_timeout: int) -> None:
     if cull_interval < 1 or cull_idle_timeout <= cull_interval:
         raise CliError(
             f"rotorlab serve: --cull-interval={cull_interval} --cull-idle-timeout="
-            f"{cull_idle_timeout}: need 1 <= interval < idle timeout (a preheated kernel "
+            f"{cull_idle_timeout}: need 1 <= interval < idle timeout (a warm kernel "
             "handed to a page is safe from culling for the difference)"
         )
 
@@ -263,7 +278,11 @@ def cmd_serve(args: argparse.Namespace) -> int:
     print(f"rotorlab: open {open_url}  (Ctrl-C stops the server)", flush=True)
     if not args.no_browser:
         open_when_listening(open_url, port)
-    command = voila_command(apps_dir, port, args.cull_interval, args.cull_idle_timeout)
+    if not 0 <= args.warm_kernels <= MAX_WARM_KERNELS:
+        raise CliError(f"rotorlab serve: --warm-kernels={args.warm_kernels}: allowed 0.."
+                       f"{MAX_WARM_KERNELS} (each idle warm kernel holds ~150 MB)")
+    command = voila_command(apps_dir, port, args.cull_interval, args.cull_idle_timeout,
+                            args.warm_kernels)
     return run_until_stopped(command, env)
 
 
@@ -305,6 +324,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if not scripts:
         raise CliError(f"rotorlab bench: no {BENCH_DIR}/bench_*.py here; run it from the repo")
     sys.path.insert(0, str(bench_dir))
+    if args.load:  # the classroom load test instead of the benchmark table
+        return load_script(bench_dir / "load_test.py").main(
+            ["--students", *(str(n) for n in args.load)]
+        )
     harness = load_script(bench_dir / "_harness.py")
     rows = []
     for script in scripts:
@@ -344,10 +367,14 @@ def build_parser() -> argparse.ArgumentParser:
                        metavar="S", help="seconds between checks for idle kernels")  # fmt: skip
     serve.add_argument("--cull-idle-timeout", type=int, default=DEFAULT_CULL_IDLE_TIMEOUT_S,
                        metavar="S", help="shut a kernel down after S idle seconds")  # fmt: skip
+    serve.add_argument("--warm-kernels", type=int, default=DEFAULT_WARM_KERNELS, metavar="N",
+                       help="kernels kept warm for new pages (default 2)")  # fmt: skip
     serve.set_defaults(func=cmd_serve)
 
     bench = commands.add_parser("bench", help="run tests/benchmarks/bench_*.py, print a table")
     bench.add_argument("--quick", action="store_true", help="fewer repeats (smoke run)")
+    bench.add_argument("--load", type=int, nargs="+", metavar="N",
+                       help="instead: the classroom load test, N students (≤ 60) each")  # fmt: skip
     bench.set_defaults(func=cmd_bench)
     return parser
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from . import _validate as v
 from .bearing import BallBearing, bearing
 from .materials import Material
 from .rotor import Disc, JeffcottRotor, LinearBearing, OverhungDisc, Rotor, ShaftSection
@@ -28,6 +29,7 @@ def friswell_two_disc(n_elements: int = 6, kyy: float = 1e6, *, damping: float =
     5.9.2 (kyy = 0.8 MN/m): a 1.5 m steel shaft Ø50 mm, discs Ø280 × 70 mm at 0.5 m and
     Ø350 × 70 mm at 1.0 m, bearings of 1 MN/m at both ends. ``n_elements`` must be a
     multiple of 3."""
+    n_elements = v.integer("n_elements", n_elements, 3, 3000)
     if n_elements % 3:
         raise ValueError(f"n_elements={n_elements}: it must be a multiple of 3 (discs at thirds)")
     shaft = [ShaftSection(1.5, 0.05, material=SHAFT_STEEL, n_elements=n_elements)]
@@ -41,6 +43,7 @@ def friswell_two_disc(n_elements: int = 6, kyy: float = 1e6, *, damping: float =
 def friswell_overhung(n_elements: int = 6) -> Rotor:
     """Friswell et al. (2010), Example 5.9.9: 1.5 m shaft Ø50 mm on bearings of 10 MN/m at
     0 and 1.0 m, disc Ø350 × 70 mm at the free end (1.5 m). ``n_elements`` a multiple of 3."""
+    n_elements = v.integer("n_elements", n_elements, 3, 3000)
     if n_elements % 3:
         raise ValueError(f"n_elements={n_elements}: it must be a multiple of 3")
     shaft = [ShaftSection(1.5, 0.05, material=SHAFT_STEEL, n_elements=n_elements)]
@@ -60,6 +63,8 @@ def overhung_rotor(n_elements: int = 20, bearing_stiffness: float = 1e8,
     """A 30 mm steel shaft, 500 mm long, on two bearings 300 mm apart (at 50 and 350 mm) with
     a rigid steel disc Ø250 × 20 mm ``overhang`` beyond the second bearing at the shaft's
     end (the rotor of the ROSS comparison). The mesh puts nodes at the bearings."""
+    n_elements = v.integer("n_elements", n_elements, 1, 3000)
+    overhang = v.bounded("overhang", overhang, v.MAX_LENGTH, "m", kind="positive")
     length = 0.35 + overhang
     element = length / n_elements
     n_b0, n_b1 = round(0.05 / element), round(0.35 / element)
@@ -165,7 +170,6 @@ def _thesis_rig(variant, clearance, parameters, *, on_housings):
     """:func:`thesis_rig`; with ``on_housings`` False the improved rig keeps its two
     BallBearingSupport (loads solved with the housings) instead of housing-mounted linear
     bearings: the rotor :func:`thesis_rig_for_simulation` needs, from the same solution."""
-    from . import _validate as v
     from .linear import linearise_ball_bearings
     from .materials import STEEL
     from .rotor import Belt, Housing, Joint, TorsionalModel
@@ -278,10 +282,10 @@ def thesis_rig_for_simulation(**parameters):
 def rig_unbalance(mass: float, nodes: dict | None = None, phase: float = 0.0):
     """An unbalance mass (kg; the thesis used 0.030 and 0.066) in a hole of the disc, on the
     100 mm radius, as (node, kg·m, phase). A mass heavier than the disc is refused."""
-    from . import _validate as v
     from .rotor import Disc
 
     v.positive("mass", mass, "kg")
+    phase = v.real("phase", phase, "rad")
     disc = Disc.from_geometry(0, RIG_DIMENSIONS["disc_diameter"], RIG_DIMENSIONS["disc_width"],
                               0.030)
     if mass >= disc.mass:

@@ -29,9 +29,11 @@ class Material:
     name: str = ""
 
     def __post_init__(self):
-        v.positive("youngs_modulus", self.youngs_modulus, "Pa")
+        v.bounded("youngs_modulus", self.youngs_modulus, v.MAX_MODULUS, "Pa", kind="positive")
         v.in_range("poisson_ratio", self.poisson_ratio, -1.0, 0.5, low_open=True, high_open=True)
-        v.positive("density", self.density, "kg/m³")
+        v.bounded("density", self.density, v.MAX_DENSITY, "kg/m³", kind="positive")
+        if not isinstance(self.name, str):
+            raise TypeError(f"name must be a string, got {type(self.name).__name__}")
 
     @property
     def shear_modulus(self) -> float:

@@ -99,15 +99,24 @@ def test_serve_puts_the_template_on_the_jupyter_path(monkeypatch):
     monkeypatch.setenv("JUPYTER_PATH", "/somewhere/else")
     monkeypatch.setenv("NUMBA_CACHE_DIR", "/tmp/keep-this")
     env = cli.voila_environment()
-    assert env["JUPYTER_PATH"].split(os.pathsep) == [str(cli.template_root()), "/somewhere/else"]
+    static_root, bundle_url = cli.static_files_root()
+    assert env["JUPYTER_PATH"].split(os.pathsep) == [str(cli.template_root()), str(static_root),
+                                                     "/somewhere/else"]
+    # plotly's widget JavaScript as a static file of the template, its version in the URL
+    bundle = static_root / "voila" / "templates" / "rotorlab" / "static" / "plotly-widget.js"
+    assert bundle.read_bytes() == cli.plotly_widget_bundle()[0].read_bytes()
+    assert env[cli.PLOTLY_BUNDLE_ENV] == bundle_url
+    assert bundle_url.startswith("templates/rotorlab/static/plotly-widget.js?v=")
     assert env["NUMBA_CACHE_DIR"] == "/tmp/keep-this"
 
 
 def test_serve_command_binds_localhost_with_rotorlab_template_and_culling(tmp_path):
     command = cli.voila_command(tmp_path, 8123, cull_interval=7, cull_idle_timeout=70)
-    assert command[:3] == [sys.executable, "-m", "voila"]
+    assert command[:3] == [sys.executable, "-m", "rotorlab._server"]
     for flag in ("--Voila.ip=127.0.0.1", "--port=8123", "--template=rotorlab",
-                 "--preheat_kernel=True", "--MappingKernelManager.cull_interval=7",
+                 "--WarmKernelManager.warm_kernels=2",
+                 "--VoilaConfiguration.extension_denylist=jupyterlab-plotly",
+                 "--MappingKernelManager.cull_interval=7",
                  "--MappingKernelManager.cull_idle_timeout=70", "--no-browser"):  # fmt: skip
         assert flag in command
 

@@ -22,10 +22,7 @@ from rotorlab.plotting.spectra import (
     time_signal_figure,
 )
 from rotorlab.sim import Spall, simulate_bearing
-
-pytest.importorskip("ipywidgets")
-
-from rotorlab.ui.defect_app import THESIS_PRESET, DefectSpectraApp  # noqa: E402
+from rotorlab.ui.defect_app import THESIS_PRESET, DefectSpectraApp
 
 B = rl.bearing("6206")
 BUILDERS = (time_signal_figure, amplitude_spectrum_figure, envelope_spectrum_figure)
@@ -78,11 +75,9 @@ def test_app_builds_and_finds_the_outer_race_lines():
     assert "BPFO found at" in app.report.value and "3 of 3" in app.report.value
     assert app.result.healthy is not None and not app.result.healthy.matches.found.any()
     assert "Computed in" in app.status.value
-    # a run at the defaults (kernels compiled by now) is well under a second of work
-    # (0.1–0.3 s measured; 2 s leaves room for a loaded CI machine)
+    # the stages are timed (tests/benchmarks/bench_app_callbacks.py holds the time targets)
     app.run()
-    assert app.timings["simulation"] + app.timings["healthy"] < 2.0
-    assert app.timings["total"] < 4.0
+    assert set(app.timings) >= {"simulation", "healthy", "analysis", "figures", "total"}
 
 
 def test_a_run_redraws_the_figures_and_moves_the_markers():
@@ -208,17 +203,39 @@ def test_without_auto_run_the_button_runs():
     assert app.runs == runs + 1 and "1000 N" in app.result.label
 
 
-def test_sampling_rate_limits_the_manual_band():
+def test_a_lower_sampling_rate_cuts_the_manual_band_and_a_higher_one_restores_it():
     app = DefectSpectraApp()
     app.auto_run.value = False
     app.band.value = (2.0, 8.0)
-    app.fs.value = 10000.0
-    assert app.band.max < 5.0 and app.band.value[1] <= app.band.max
     app.band_mode.value = "manual"
+    app.fs.value = 10000.0
+    # the slider shows what 10 kHz can analyse; the band the user set is kept
+    assert app.band.max < 5.0 and app.band.value == (2.0, app.band.max)
+    assert app.requested_band == (2.0, 8.0)
     app.run()
     assert app.last_error is None
     lo, hi = app.result.band_hz
-    assert lo == pytest.approx(2000.0) and hi < 5000.0
+    assert lo == pytest.approx(2000.0) and hi == pytest.approx(app.band.max * 1e3)
+    assert "analysed up to 4.90 kHz" in app.status.value
+    app.fs.value = 20000.0  # the rate allows the band again: it comes back in full
+    assert app.band.value == (2.0, 8.0) and app.requested_band == (2.0, 8.0)
+    app.run()
+    assert app.result.band_hz == pytest.approx((2000.0, 8000.0))
+    assert "analysed up to" not in app.status.value
+
+
+def test_a_manual_band_above_the_sampling_limit_is_refused_then_restored():
+    app = DefectSpectraApp()
+    app.band_mode.value = "manual"
+    app.band.value = (5.0, 8.0)
+    assert app.last_error is None
+    result = app.result
+    app.fs.value = 10000.0  # nothing of 5–8 kHz is below 4.9 kHz: refused, not clipped
+    assert app.last_error is not None and "lies above" in app.last_error
+    assert app.result is result and app.requested_band == (5.0, 8.0)
+    app.fs.value = 20000.0
+    assert app.last_error is None and app.band.value == (5.0, 8.0)
+    assert app.result.band_hz == pytest.approx((5000.0, 8000.0))
 
 
 def test_healthy_only_disables_the_defect_controls_and_has_no_twin():
@@ -337,7 +354,7 @@ def test_anti_alias_decimate_passes_the_band_and_stops_above_it():
     taps = scipy.signal.firwin(81, 0.4)
     np.testing.assert_allclose(anti_alias_decimate(high, q),
                                scipy.signal.filtfilt(taps, [1.0], high)[::q], rtol=0, atol=1e-12)
-    with pytest.raises(ValueError, match="decimate=1.5"):
+    with pytest.raises(TypeError, match="q must be an integer"):
         anti_alias_decimate(low, 1.5)
 
 

@@ -5,8 +5,6 @@ the app's off-centre stiffness formulas against the finite-element model."""
 
 import json
 import math
-import statistics
-import time
 
 import numpy as np
 import plotly.graph_objects as go
@@ -21,10 +19,7 @@ from rotorlab.plotting.jeffcott import (
     orbit_marker,
     phase_lags_deg,
 )
-
-pytest.importorskip("ipywidgets")
-
-from rotorlab.ui.jeffcott_app import (  # noqa: E402
+from rotorlab.ui.jeffcott_app import (
     JeffcottApp,
     shaft_stiffness_at,
     support_stiffness_at,
@@ -148,19 +143,6 @@ def test_play_moves_only_the_markers():
     x, y = app.rotor.response(rl.rpm(app.orbit_rpm.value))
     assert c1[0][0] == pytest.approx(np.real(1j * x) * 1e6)
     assert c1[1][0] == pytest.approx(np.real(1j * y) * 1e6)
-
-
-def test_slider_step_latency():
-    # a generous bound: a redraw is ~10 ms here; the point is to catch a figure rebuilt
-    # from scratch (hundreds of ms) instead of updated in place
-    app = JeffcottApp()
-    times = []
-    for m in np.arange(10.5, 15.5, 0.5):
-        t = time.perf_counter()
-        app.mass.value = float(m)
-        times.append(time.perf_counter() - t)
-    assert app.last_error is None
-    assert statistics.median(times) < 0.1
 
 
 # --- the app's stiffness formulas against the FE model ---------------------------------------

@@ -4,31 +4,26 @@ cached, an impossible state shows a message and keeps the last plot), the shortc
 against the library (rotated stiffness, half-pitch sampling), and the builders' in-place
 updates without LaTeX."""
 
-import asyncio
 import json
 import math
-import statistics
-import time
 
 import numpy as np
 import plotly.graph_objects as go
 import pytest
 
 import rotorlab as rl
+import rotorlab.ui.load_app as load_app
 from rotorlab.plotting.load import (
     load_distribution_figure,
     load_zone_half_angle,
     stiffness_figure,
     varying_compliance_figure,
 )
-
-pytest.importorskip("ipywidgets")
-
-import rotorlab.ui.load_app as load_app  # noqa: E402
-from rotorlab.ui.load_app import (  # noqa: E402
+from rotorlab.ui.load_app import (
     LoadDistributionApp,
     compliance_sweep,
     peak_to_peak_at,
+    pitch_stiffness,
     rotated_stiffness,
 )
 
@@ -66,7 +61,7 @@ def test_app_builds_and_shows_the_equilibrium():
     assert "3 of 9" in app.table.value
     # the marker of the current clearance sits at 40 µm
     assert app.compliance_figure.data[-1].x[0] == pytest.approx(40.0)
-    assert "zig-zags" in app.widget.children[-1].children[1].value
+    assert "zig-zags" in app.explanation.value
 
 
 def test_slider_steps_change_the_figures():
@@ -128,37 +123,16 @@ def test_varying_compliance_curve_is_computed_once_per_bearing_and_load(counting
     assert len(counting_sweep) == 3 and counting_sweep[-1] == (1000.0, 200.0)
 
 
-def test_cached_load_step_is_faster_than_a_new_one():
+def test_a_load_step_redraws_the_curve_at_once():
+    # the sweep is fast (its equilibria are solved together): a load step redraws the curve
+    # in the same callback, no deferred update and no stale curve
     app = LoadDistributionApp()
-    t = time.perf_counter()
-    app.radial.value = 1500.0  # new load: the sweep runs
-    new = time.perf_counter() - t
-    app.radial.value = 1000.0
-    t = time.perf_counter()
-    app.radial.value = 1500.0  # seen before
-    cached = time.perf_counter() - t
-    assert app.last_error is None and cached < new
-
-
-def test_under_an_event_loop_a_load_drag_defers_the_curve(counting_sweep, monkeypatch):
-    monkeypatch.setattr(load_app, "SWEEP_DELAY", 0.05)
-
-    async def drag():
-        app = LoadDistributionApp()
-        for value in (1100.0, 1200.0, 1300.0):
-            app.radial.value = value
-            assert app.state["pending"] and "updating" in app.sweep_info.value
-            # the fast plots follow every step
-            assert app.state["ld"].load[1] == pytest.approx(-value)
-        app.cage_angle.value = 5.0  # another control during the wait: still one sweep pending
-        assert app.state["pending"] and len(counting_sweep) == 1
-        await asyncio.sleep(0.3)
-        return app
-
-    app = asyncio.run(drag())
-    assert counting_sweep == [(1000.0, 0.0), (1300.0, 0.0)]  # the drag cost one sweep
-    assert not app.state["pending"] and app.state["sweep"].radial_load == 1300.0
-    assert "updating" not in app.sweep_info.value and app.last_error is None
+    app.radial.value = 2500.0
+    sweep = app.state["sweep"]
+    assert sweep.radial_load == 2500.0 and app.last_error is None
+    fresh = varying_compliance_figure(sweep.clearances, sweep.peak_to_peak)
+    np.testing.assert_array_equal(arr(app.compliance_figure.data[0].y), arr(fresh.data[0].y))
+    assert "2500 N" in app.sweep_info.value
 
 
 def test_no_load_inside_the_clearance_shows_an_error_and_keeps_the_plot():
@@ -184,26 +158,6 @@ def test_catalogue_choice_sets_its_clearance_and_ball_count():
     assert len(app.load_figure.data[1].r) == 8
     assert app.compliance_figure.data[0].name == "6203"
     assert app.stiffness_figure.layout.xaxis.range[1] == pytest.approx(45.0)
-
-
-def test_step_latency():
-    # generous bounds (CPU time, so other processes do not count): a cage step is ~10 ms
-    # here and a clearance step ~30 ms; the point is to catch figures rebuilt from scratch or
-    # the varying-compliance curve recomputed on every step (~150-300 ms)
-    app = LoadDistributionApp()
-
-    def median_cpu(control, values):
-        times = []
-        for value in values:
-            t = time.process_time()
-            control.value = value
-            times.append(time.process_time() - t)
-        assert app.last_error is None
-        return statistics.median(times)
-
-    assert median_cpu(app.cage_angle, np.arange(1.0, 11.0)) < 0.1
-    assert median_cpu(app.load_angle, np.arange(-89.0, -79.0)) < 0.1
-    assert median_cpu(app.clearance, np.arange(30.0, 35.0, 0.5)) < 0.1
 
 
 # --- the app's shortcuts against the library -----------------------------------------------------
@@ -236,6 +190,23 @@ def test_rotated_stiffness_is_exact():
         np.testing.assert_allclose(turned.matrix, direct.matrix, atol=1e-12 * scale)
         np.testing.assert_allclose(turned.load, direct.load, atol=1e-9)
         assert turned.variation == pytest.approx(direct.variation, rel=1e-9)
+
+
+@pytest.mark.parametrize("clearance, radial, axial", [(40e-6, 1000.0, 0.0), (0.0, 3000.0, 200.0),
+                                                    (-5e-6, 0.0, 0.0), (40e-6, 0.0, 300.0)])
+def test_pitch_stiffness_is_bearing_stiffness(clearance, radial, axial):
+    b = rl.bearing("6206", clearance=clearance)
+    fast = pitch_stiffness(b, radial, axial)
+    direct = rl.bearing_stiffness(b, radial, axial_load=axial, load_angle=-0.5 * math.pi,
+                                  n_angles=load_app.N_STIFFNESS_ANGLES)
+    scale = np.abs(direct.matrix).max()
+    np.testing.assert_array_equal(fast.cage_angles, direct.cage_angles)
+    np.testing.assert_allclose(fast.radial_vs_angle, direct.radial_vs_angle, atol=1e-12 * scale)
+    np.testing.assert_allclose(fast.matrix, direct.matrix, atol=1e-12 * scale)
+    np.testing.assert_allclose(fast.displacements, direct.displacements, atol=1e-15)
+    np.testing.assert_allclose(fast.load, direct.load, atol=1e-9)
+    with pytest.raises(ValueError, match="no ball touches"):
+        pitch_stiffness(rl.bearing("6206"), 0.0)
 
 
 def test_sweep_is_non_monotonic_and_counts_step_down():

@@ -124,7 +124,10 @@ def test_convergence_under_mesh_refinement():
     for n in (4, 8, 16, 32):
         pins = [rl.Joint("spherical", 0), rl.Joint("spherical", n)]
         f = rl.modal(beam(n, pins), 0.0).frequencies_hz
-        errors.append(np.unique(np.round(f, 8))[1] * 2 * math.pi / ref - 1)
+        # one frequency per x/y pair (the pair agrees to ~1e-12; rounding to a fixed
+        # decimal split it on some BLAS kernels): the second distinct one is mode 2
+        distinct = f[np.r_[True, np.diff(f) > 1e-6 * f[1:]]]
+        errors.append(distinct[1] * 2 * math.pi / ref - 1)
     errors = np.array(errors)
     assert np.all(errors > 0) and np.all(np.diff(errors) < 0)
     rates = np.log2(errors[:-1] / errors[1:])

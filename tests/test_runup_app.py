@@ -9,16 +9,14 @@ import numpy as np
 import plotly.graph_objects as go
 import pytest
 
-pytest.importorskip("ipywidgets")
-
-import rotorlab.ui.runup_app as runup_app  # noqa: E402
-from rotorlab.plotting.runup import (  # noqa: E402
+import rotorlab.ui.runup_app as runup_app
+from rotorlab.plotting.runup import (
     order_cut_figure,
     order_map_figure,
     runup_spectra_figure,
     stft_campbell_figure,
 )
-from rotorlab.ui import RunupApp  # noqa: E402
+from rotorlab.ui import RunupApp
 
 BUILDERS = {stft_campbell_figure: 5, order_map_figure: 5, order_cut_figure: 3,
             runup_spectra_figure: 4}

@@ -4,19 +4,15 @@ button fits (one real fit, one fast fake), errors show in the status line, and t
 shows exactly the frequencies of rotorlab.examples.thesis_rig_frequencies."""
 
 import json
-import time
 
 import numpy as np
+import plotly.graph_objects as go
 import pytest
 
-pytest.importorskip("ipywidgets")
-
-import plotly.graph_objects as go  # noqa: E402
-
-from rotorlab import examples  # noqa: E402
-from rotorlab.linear.updating import FitResult  # noqa: E402
-from rotorlab.plotting import mark_torsion, support_models_figure  # noqa: E402
-from rotorlab.ui import SupportModelsApp, support_app  # noqa: E402
+from rotorlab import examples
+from rotorlab.linear.updating import FitResult
+from rotorlab.plotting import mark_torsion, support_models_figure
+from rotorlab.ui import SupportModelsApp, support_app
 
 
 def table_column(fig, j):
@@ -79,24 +75,15 @@ def test_mode_selector_shows_horizontal_and_vertical_modes():
     assert app.last_error is None
 
 
-def test_slider_step_recomputes_within_budget():
-    """Brief: a slider step recomputes table and Campbell diagram in under 200 ms. The
-    assertion is loose (1 s: the 2-core machine is shared); the median is printed (-s)."""
+def test_slider_step_recomputes_the_improved_model():
+    # (the time of a step is measured in tests/benchmarks/bench_app_callbacks.py)
     app = SupportModelsApp()
     s = app.sliders["housing_ky"]
-    s.value = 6.5e7  # warm-up
-    wall, inner = [], []
     before = table_column(app.table_figure, 2)  # 1st bending V
-    for i in range(1, 6):
-        t = time.perf_counter()
-        s.value = 6e7 * 1.2**i
-        wall.append(time.perf_counter() - t)
-        inner.append(app.recompute_seconds)
-    print(f"\nslider step: median {np.median(wall) * 1e3:.0f} ms in all (with the mode "
-          f"shape), table + Campbell {np.median(inner) * 1e3:.0f} ms")
+    s.value = 6e7 * 1.2**5
     assert app.last_error is None
+    assert app.improved.parameters["housing_ky"] == pytest.approx(s.value)
     assert table_column(app.table_figure, 2) != before  # the vertical mode moved
-    assert np.median(inner) < 1.0
     # the vertical housing stiffens the vertical modes; the horizontal ones feel it only
     # through the static load split (the belt makes the rig statically indeterminate, so a
     # housing's sag moves load between the bearings, and a bearing's horizontal stiffness
@@ -135,17 +122,17 @@ def test_fit_button_with_fake_fit_sets_sliders_and_reports(monkeypatch):
         assert app.sliders[name].value == pytest.approx(value)
     np.testing.assert_allclose(app.improved.frequencies_hz, app.fit_result.frequencies_hz)
     text = app.fit_report.value
-    assert "housing_kx ended on a bound" in text and "on a bound" in text
-    assert "3.8e+06" in text and "Fitted" in app.status.value
+    assert app.fit_result.at_bound == ("housing_kx",) and "housing_kx ended on a bound" in text
+    # every fitted parameter is reported by its slider's label
+    assert all(label in text for _, label in support_app._SLIDERS)
+    assert "Fitted" in app.status.value
 
 
 def test_real_fit_lands_within_one_and_a_half_percent():
     # thesis Table 6.1 measured; the fit reaches 0.1–1.2 % (tests/test_rig.py checks 2 %)
     app = SupportModelsApp()
-    t = time.perf_counter()
     app.fit_button.click()
-    print(f"\nfit in {time.perf_counter() - t:.1f} s: "
-          f"{np.round(app.fit_result.errors_percent, 2).tolist()} %")
+    print(f"\nfit residuals: {np.round(app.fit_result.errors_percent, 2).tolist()} %")
     assert app.last_error is None and app.fit_result.success
     assert np.max(np.abs(app.fit_result.errors_percent)) < 1.5
     np.testing.assert_allclose(app.improved.frequencies_hz, app.fit_result.frequencies_hz,

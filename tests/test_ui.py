@@ -4,9 +4,7 @@ states show a message and keep the last valid plot, and the app recovers."""
 import numpy as np
 import pytest
 
-pytest.importorskip("ipywidgets")
-
-from rotorlab.ui import BearingKinematicsApp, HertzContactApp  # noqa: E402
+from rotorlab.ui import BearingKinematicsApp, HertzContactApp
 
 
 def trace_xy(fig, i):
@@ -38,6 +36,16 @@ def test_hertz_app_invalid_bearing_keeps_last_plot_and_recovers():
     assert app.choice.value == "custom (edited)"
 
 
+def test_hertz_app_error_clears_when_a_control_returns_to_its_valid_value():
+    # 26 balls do not fit; back on 9 the geometry is the bearing shown: no stale banner
+    app = HertzContactApp()
+    app.n_balls.value = 26
+    assert app.last_error is not None and "n_balls=26" in app.last_error
+    app.n_balls.value = 9
+    assert app.last_error is None and "rotorlab-error" not in app.status.value
+    assert app.choice.value == "6206" and app.bearing.name == "6206"
+
+
 def test_hertz_app_catalogue_and_method():
     app = HertzContactApp()
     app.choice.value = "209"
@@ -60,8 +68,18 @@ def test_kinematics_app_speed_step_and_animation():
     balls1 = trace_xy(app.schematic, 5)
     assert not np.allclose(balls0[0], balls1[0], equal_nan=True)
     assert "ms per frame" in app.frame_info.value
+    # each defect draws its own lines, without an error (checked after every switch: a later
+    # successful update would clear an earlier error)
+    shown = {"outer": lines1}
     for defect in ("inner", "ball", "cage"):
         app.defect.value = defect
+        assert app.last_error is None, defect
+        shown[defect] = trace_xy(app.lines_figure, 0)[0]
+    f = app.freqs
+    firsts = {d: np.nanmin(x) for d, x in shown.items()}
+    assert firsts["outer"] == pytest.approx(f.bpfo, rel=1e-9)
+    assert firsts["cage"] == pytest.approx(f.ftf, rel=1e-9)
+    assert len({round(v, 6) for v in firsts.values()}) == 4
     app.choice.value = "6203"
     assert app.bearing.n_balls == 8 and app.last_error is None
 

@@ -69,3 +69,22 @@ def test_bad_arguments():
         update_model(chain, measured, dict(k1=-1.0, k2=1e5), BOUNDS)
     with pytest.raises(ValueError, match="measured"):
         update_model(chain, [-1.0, 2.0], dict(k1=1e5, k2=1e5), BOUNDS)
+
+
+def _single(p):
+    return np.array([math.sqrt(p["k"] / 3.0) / (2 * math.pi)])
+
+
+def test_at_bound_means_within_the_stated_log_distance_of_a_bound():
+    # the measurement wants k = 1e8 N/m beyond the upper bound 1e7: the fit stops at (or a
+    # termination tolerance short of) 1e7, and that counts as "on a bound" whatever the
+    # optimiser's last digits (they depend on the machine's arithmetic)
+    from rotorlab.linear.updating import AT_BOUND_TOLERANCE
+
+    fit = update_model(_single, _single(dict(k=1e8)), dict(k=1e5), dict(k=(1e3, 1e7)))
+    assert fit.at_bound == ("k",)
+    assert abs(math.log(fit.parameters["k"] / 1e7)) <= AT_BOUND_TOLERANCE
+    # 5 % inside the bound (ln 0.95 = -0.051, five times the tolerance) is identified
+    fit = update_model(_single, _single(dict(k=0.95e7)), dict(k=1e5), dict(k=(1e3, 1e7)))
+    assert fit.at_bound == ()
+    assert fit.parameters["k"] == pytest.approx(0.95e7, rel=1e-6)

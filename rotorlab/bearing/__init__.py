@@ -17,14 +17,23 @@ from .hertz import (
     series_stiffness,
 )
 from .load import LoadDistribution, contact_forces, load_distribution
-from .stiffness import BearingStiffness, VaryingCompliance, bearing_stiffness, varying_compliance
+from .stiffness import (
+    BearingStiffness,
+    ClearanceSweep,
+    VaryingCompliance,
+    bearing_stiffness,
+    clearance_sweep,
+    varying_compliance,
+)
 
 __all__ = [
     "BallBearing",
     "BearingStiffness",
+    "ClearanceSweep",
     "LoadDistribution",
     "VaryingCompliance",
     "bearing_stiffness",
+    "clearance_sweep",
     "contact_forces",
     "load_distribution",
     "varying_compliance",

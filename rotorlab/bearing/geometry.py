@@ -12,6 +12,18 @@ from dataclasses import dataclass, field
 from .. import _validate as v
 from ..materials import STEEL, Material
 
+#: Range of the ball and pitch diameters, m: from a miniature bearing's 10 µm balls to a
+#: slewing ring's 10 m pitch circle.
+SIZE_RANGE = (1e-5, 10.0)
+#: Smallest D/d_m (about 3000 balls around the pitch circle).
+MIN_DIAMETER_RATIO = 1e-3
+#: Largest groove conformity r/D (deep-groove bearings: 0.505–0.56).
+MAX_CONFORMITY = 5.0
+#: Largest preload interference −P_d as a fraction of D. At −0.01·D the preload alone
+#: presses each ball of a 6206 with 3.3 GPa of Hertz pressure, near the 4.2 GPa of the
+#: static load rating (ISO 76); real preloads are a few micrometres.
+MAX_PRELOAD = 0.01
+
 
 @dataclass(frozen=True)
 class BallBearing:
@@ -56,8 +68,11 @@ class BallBearing:
     width: float | None = None
 
     def __post_init__(self):
-        D = v.positive("ball_diameter", self.ball_diameter, "m")
-        dm = v.positive("pitch_diameter", self.pitch_diameter, "m")
+        v.integer("n_balls", self.n_balls, 3, None)
+        D = v.in_range("ball_diameter", v.positive("ball_diameter", self.ball_diameter, "m"),
+                       *SIZE_RANGE, "m")
+        dm = v.in_range("pitch_diameter", v.positive("pitch_diameter", self.pitch_diameter, "m"),
+                        *SIZE_RANGE, "m")
         ri = v.positive("inner_groove_radius", self.inner_groove_radius, "m")
         ro = v.positive("outer_groove_radius", self.outer_groove_radius, "m")
         pd = v.real("clearance", self.clearance, "m")
@@ -65,6 +80,14 @@ class BallBearing:
         if not isinstance(self.material, Material):
             raise TypeError(
                 f"material must be a rotorlab Material, got {type(self.material).__name__}"
+            )
+        if not isinstance(self.name, str):
+            raise TypeError(f"name must be a string, got {type(self.name).__name__}")
+        if D < MIN_DIAMETER_RATIO * dm:
+            raise ValueError(
+                f"ball_diameter={D:.6g} m: it must be at least {MIN_DIAMETER_RATIO:g} × "
+                f"pitch_diameter={dm:.6g} m (D/d_m = {D / dm:.3g}; no ball bearing has balls "
+                "that small against its pitch circle)"
             )
         if D >= dm:
             raise ValueError(
@@ -83,14 +106,23 @@ class BallBearing:
                 f"ball_diameter={D:.6g} m does not fit radially: the inner race diameter "
                 f"d_m − D − P_d/2 = {self.inner_race_diameter:.6g} m must be > 0"
             )
+        for label, radius in (("inner_groove_radius", ri), ("outer_groove_radius", ro)):
+            if radius > MAX_CONFORMITY * D:
+                raise ValueError(
+                    f"{label}={radius:.6g} m: it must be at most {MAX_CONFORMITY:g}·D = "
+                    f"{MAX_CONFORMITY * D:.6g} m (conformity r/D = {radius / D:.4g}; a groove "
+                    "that flat no longer guides the ball)"
+                )
         max_gap = 2.0 * self.groove_center_distance
-        if not -0.1 * D < pd < max_gap:
+        min_gap = -MAX_PRELOAD * D
+        if not min_gap < pd < max_gap:
             raise ValueError(
-                f"clearance={pd:.6g} m: it must lie in (−0.1·D, 2A) = ({-0.1 * D:.6g}, "
-                f"{max_gap:.6g}) m, where A = (f_i + f_o − 1)·D is the groove-centre distance"
+                f"clearance={pd:.6g} m: it must lie in (−{MAX_PRELOAD:g}·D, 2A) = "
+                f"({min_gap:.6g}, {max_gap:.6g}) m, where A = (f_i + f_o − 1)·D is the "
+                "groove-centre distance (a preload interference beyond "
+                f"{MAX_PRELOAD:g}·D would press every ball past the static load rating)"
             )
         z_max = self.max_balls
-        v.integer("n_balls", self.n_balls, 3, None)
         if self.n_balls > z_max:
             allowed = f"allowed range [3, {z_max}]" if z_max >= 3 else "a bearing needs at least 3"
             raise ValueError(

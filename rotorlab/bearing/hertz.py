@@ -52,6 +52,22 @@ class EllipticSolution(NamedTuple):
     second_kind: np.ndarray | float
 
 
+#: Largest curvature ratio R_y/R_x accepted: the exact solution is verified up to it
+#: (tests/test_hertz.py); beyond it the ellipse is practically a line contact and ℱ, ℰ lose
+#: their digits (at 1e13 the stiffness comes out 0).
+MAX_CURVATURE_RATIO = 1e4
+
+
+def _check_ratio(curvature_ratio, name: str = "curvature_ratio") -> np.ndarray:
+    ratio = v.real_array(name, curvature_ratio)
+    ok = (ratio >= 1.0) & (ratio <= MAX_CURVATURE_RATIO)
+    if not np.all(ok):
+        bad = ratio[~ok].ravel()[0]
+        raise ValueError(f"{name}={bad:.6g}: it must lie in [1, {MAX_CURVATURE_RATIO:g}] "
+                         "(R_y/R_x of a point contact)")
+    return ratio
+
+
 def _hertz_ratio_and_slope(u):
     """α_r(k) and dα_r/du for u = ln k > 0 (arrays)."""
     m = -np.expm1(-2.0 * u)  # 1 − 1/k², accurate for small u
@@ -98,8 +114,9 @@ def _ellipticity_exact_scalar(r: float, tol: float, max_iter: int):
             u = u_new
             if converged:
                 break
-        else:  # pragma: no cover - the bracket guarantees convergence long before this
-            raise RuntimeError("Hertz ellipticity iteration did not converge")
+        else:  # the bracket guarantees convergence in a few dozen steps
+            raise ValueError(f"max_iter={max_iter}: the Hertz ellipticity iteration did not "
+                             f"converge to tol={tol:g} in that many steps; raise max_iter")
         k = math.exp(u)
     m = 1.0 - 1.0 / k**2
     return EllipticSolution(k, float(ellipk(m)), float(ellipe(m)))
@@ -116,10 +133,9 @@ def ellipticity_exact(curvature_ratio, *, tol: float = 1e-13, max_iter: int = 60
     EllipticSolution(ellipticity k, first_kind ℱ, second_kind ℰ): arrays, or floats for
     scalar input
     """
-    ratio = np.asarray(curvature_ratio, dtype=float)
-    if np.any(~np.isfinite(ratio)) or np.any(ratio < 1.0):
-        bad = ratio[~(np.isfinite(ratio) & (ratio >= 1.0))].ravel()[0]
-        raise ValueError(f"curvature_ratio={bad:.6g}: it must be finite and >= 1 (R_y/R_x)")
+    ratio = _check_ratio(curvature_ratio)
+    tol = v.in_range("tol", tol, 1e-16, 1e-3)
+    max_iter = v.iterations("max_iter", max_iter)
     if ratio.ndim == 0:
         return _ellipticity_exact_scalar(float(ratio), tol, max_iter)
     k = np.ones_like(ratio)
@@ -153,8 +169,9 @@ def ellipticity_exact(curvature_ratio, *, tol: float = 1e-13, max_iter: int = 60
             u = u_new
             if not np.any(active):
                 break
-        else:  # pragma: no cover - the bracket guarantees convergence long before this
-            raise RuntimeError("Hertz ellipticity iteration did not converge")
+        else:  # the bracket guarantees convergence in a few dozen steps
+            raise ValueError(f"max_iter={max_iter}: the Hertz ellipticity iteration did not "
+                             f"converge to tol={tol:g} in that many steps; raise max_iter")
         k[todo] = np.exp(u)
     m = 1.0 - 1.0 / k**2
     return EllipticSolution(k, ellipk(m), ellipe(m))
@@ -165,10 +182,7 @@ def ellipticity_brewe_hamrock(curvature_ratio):
     k̄ = 1.0339 α_r^0.6360, ℰ̄ = 1.0003 + 0.5968/α_r, ℱ̄ = 1.5277 + 0.6023 ln α_r.
 
     Returns (k, first_kind, second_kind)."""
-    ratio = np.asarray(curvature_ratio, dtype=float)
-    if np.any(~np.isfinite(ratio)) or np.any(ratio < 1.0):
-        bad = ratio[~(np.isfinite(ratio) & (ratio >= 1.0))].ravel()[0]
-        raise ValueError(f"curvature_ratio={bad:.6g}: it must be finite and >= 1 (R_y/R_x)")
+    ratio = _check_ratio(curvature_ratio)
     k = 1.0339 * ratio**0.6360
     second = 1.0003 + 0.5968 / ratio
     first = 1.5277 + 0.6023 * np.log(ratio)
@@ -180,9 +194,9 @@ def ellipticity_brewe_hamrock(curvature_ratio):
 def effective_modulus(e1, nu1, e2=None, nu2=None):
     """E′ = 2 / ((1 − ν₁²)/E₁ + (1 − ν₂²)/E₂) in Pa (thesis eq. 3.19; Hamrock's convention,
     twice Johnson's E*). With one material given, both bodies are of it."""
-    e1 = v.positive("e1", e1, "Pa")
+    e1 = v.bounded("e1", e1, v.MAX_MODULUS, "Pa", kind="positive")
     nu1 = v.in_range("nu1", nu1, -1.0, 0.5, low_open=True, high_open=True)
-    e2 = e1 if e2 is None else v.positive("e2", e2, "Pa")
+    e2 = e1 if e2 is None else v.bounded("e2", e2, v.MAX_MODULUS, "Pa", kind="positive")
     nu2 = nu1 if nu2 is None else v.in_range("nu2", nu2, -1.0, 0.5, low_open=True, high_open=True)
     return 2.0 / ((1.0 - nu1**2) / e1 + (1.0 - nu2**2) / e2)
 
@@ -209,6 +223,7 @@ def race_radii(bearing: BallBearing, race: str):
     """Reduced radii (R_x, R_y) in m of the ball–race contact (Hamrock & Anderson 1983):
     inner: R_x = D(d_m − D cos α)/(2 d_m), R_y = r_i D/(2 r_i − D);
     outer: R_x = D(d_m + D cos α)/(2 d_m), R_y = r_o D/(2 r_o − D)."""
+    v.instance("bearing", bearing, BallBearing)
     v.choice("race", race, RACES)
     D, dm = bearing.ball_diameter, bearing.pitch_diameter
     c = D * math.cos(bearing.contact_angle)
@@ -238,8 +253,8 @@ class ContactUnderLoad:
 
     @property
     def mean_pressure(self):
-        """W / (π a b) in Pa (= 2/3 of the maximum)."""
-        return self.load / (math.pi * self.semi_major * self.semi_minor)
+        """W / (π a b) in Pa (= 2/3 of the maximum; 0 at zero load, like the maximum)."""
+        return (2.0 / 3.0) * self.max_pressure
 
     @property
     def area(self):
@@ -248,7 +263,13 @@ class ContactUnderLoad:
 
     def pressure(self, x, y):
         """Hertz pressure p = p₀ √(1 − (x/b)² − (y/a)²) in Pa at (x, y) in m (scalar load)."""
-        s = 1.0 - (np.asarray(x) / self.semi_minor) ** 2 - (np.asarray(y) / self.semi_major) ** 2
+        x = v.real_array("x", x, "m")
+        y = v.real_array("y", y, "m")
+        if np.ndim(self.load) != 0:
+            raise ValueError("pressure(x, y) needs the contact under one scalar load")
+        if self.load == 0.0:  # no contact area: no pressure anywhere
+            return np.zeros(np.broadcast(x, y).shape) if np.ndim(x) or np.ndim(y) else 0.0
+        s = 1.0 - (x / self.semi_minor) ** 2 - (y / self.semi_major) ** 2
         return self.max_pressure * np.sqrt(np.clip(s, 0.0, None))
 
 
@@ -371,8 +392,14 @@ def point_contact(Rx, Ry, effective_modulus, method: str = "exact", race: str = 
     rx = v.real_array("Rx", Rx, "m", positive_only=True)
     ry = v.real_array("Ry", Ry, "m", positive_only=True)
     ep = v.real_array("effective_modulus", effective_modulus, "Pa", positive_only=True)
+    v.broadcastable(("Rx", rx), ("Ry", ry), ("effective_modulus", ep))
+    for name, arr, high in (("Rx", rx, v.MAX_LENGTH), ("Ry", ry, v.MAX_LENGTH),
+                            ("effective_modulus", ep, v.MAX_MODULUS)):
+        if np.any(arr > high):
+            raise ValueError(f"{name} contains {arr[arr > high].ravel()[0]:.6g}: entries must "
+                             f"be at most {high:g}")
     rx, ry = np.minimum(rx, ry), np.maximum(rx, ry)
-    ratio = ry / rx
+    ratio = _check_ratio(ry / rx, "Ry/Rx")
     exact = ellipticity_exact(ratio)
     approx = ellipticity_brewe_hamrock(ratio)
     if rx.ndim == 0:
@@ -397,12 +424,15 @@ def series_stiffness(k_inner, k_outer):
     K = [K_i^(−2/3) + K_o^(−2/3)]^(−3/2), N/m^1.5."""
     ki = v.real_array("k_inner", k_inner, "N/m^1.5", positive_only=True)
     ko = v.real_array("k_outer", k_outer, "N/m^1.5", positive_only=True)
-    out = (ki ** (-2.0 / 3.0) + ko ** (-2.0 / 3.0)) ** -1.5
+    v.broadcastable(("k_inner", ki), ("k_outer", ko))
+    with np.errstate(over="ignore", divide="ignore"):
+        out = (ki ** (-2.0 / 3.0) + ko ** (-2.0 / 3.0)) ** -1.5
     return float(out) if out.ndim == 0 else out
 
 
 def ball_stiffness(bearing: BallBearing, method: str = "exact") -> float:
     """K of one ball between both races (inner and outer contacts in series), N/m^1.5."""
+    v.instance("bearing", bearing, BallBearing)
     ki = hertz_contact(bearing, "inner", method).stiffness
     ko = hertz_contact(bearing, "outer", method).stiffness
     return series_stiffness(ki, ko)

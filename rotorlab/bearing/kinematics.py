@@ -31,6 +31,7 @@ from .. import _validate as v
 from .geometry import BallBearing
 
 DEFECTS = ("outer", "inner", "ball", "cage")
+MAX_TIME = 1e9  # s (30 years): the angles stay far inside double precision
 
 
 def _as_freq(x):
@@ -161,6 +162,11 @@ def bearing_frequencies(
         raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
     wi = v.real_array("inner_speed", inner_speed, "rad/s")
     wo = v.real_array("outer_speed", outer_speed, "rad/s")
+    for name, w in (("inner_speed", wi), ("outer_speed", wo)):
+        if np.any(np.abs(w) > v.MAX_SPEED):
+            raise ValueError(f"{name} contains {w[np.abs(w) > v.MAX_SPEED].ravel()[0]:.6g} "
+                             f"rad/s: speeds must be at most {v.MAX_SPEED:g} rad/s in magnitude")
+    v.broadcastable(("inner_speed", wi), ("outer_speed", wo))
     alpha = bearing.contact_angle if contact_angle is None else v.in_range(
         "contact_angle", contact_angle, 0.0, math.pi / 2, "rad", high_open=True
     )
@@ -287,7 +293,7 @@ def kinematic_state(freqs: BearingFrequencies, time: float) -> KinematicState:
     slip at the frequencies ``freqs`` (one operating speed)."""
     if not isinstance(freqs, BearingFrequencies) or np.ndim(freqs.cage_hz) != 0:
         raise TypeError("freqs must be the BearingFrequencies of one operating speed")
-    t = v.real("time", time, "s")
+    t = v.bounded("time", time, MAX_TIME, "s", kind="real")
     two_pi_t = 2.0 * math.pi * t
     cage = two_pi_t * freqs.cage_hz
     pitch = 2.0 * math.pi / freqs.n_balls

@@ -28,6 +28,34 @@ from .hertz import ball_stiffness
 
 _TOL_REL = 1e-10  # equilibrium residual accepted, relative to the load ...
 _TOL_ABS = 1e-12  # ... plus this many newtons (Newton converges quadratically: cheap)
+#: Largest ball compression, as a fraction of D, that a load may ask for (by Stribeck's
+#: estimate Q_max ≈ 5F/Z): far beyond the static load rating, where Hertz theory (small
+#: strains) has long stopped holding; 2.2e5 N radial for the 6206.
+MAX_COMPRESSION = 0.05
+
+
+def max_load(bearing: BallBearing, k_ball: float | None = None) -> float:
+    """The largest radial or axial load (N) the static solvers accept for ``bearing``:
+    Z·K·(0.05·D)^1.5 / 5, the load whose Stribeck estimate compresses the most loaded ball by
+    5 % of its diameter."""
+    k = ball_stiffness(bearing) if k_ball is None else k_ball
+    return bearing.n_balls * k * (MAX_COMPRESSION * bearing.ball_diameter) ** 1.5 / 5.0
+
+
+def _check_load(name: str, value, limit: float) -> float:
+    load = v.non_negative(name, value, "N")
+    if load > limit:
+        raise ValueError(
+            f"{name}={load:.6g} N: it must lie in [0, {limit:.6g}] N for this bearing (a larger "
+            f"load would compress a ball by more than {MAX_COMPRESSION:g}·D, far outside "
+            "Hertz theory)")
+    return load
+
+
+def preload_force(bearing: BallBearing, k_ball: float) -> float:
+    """Σ of the ball loads the preload alone sets up, Z·K·(−P_d/2)^1.5 (0 with clearance), N:
+    the scale of the internal forces that the equilibrium residual is measured against."""
+    return bearing.n_balls * k_ball * max(-0.5 * bearing.clearance, 0.0) ** 1.5
 
 
 def _norm(x) -> float:
@@ -166,20 +194,25 @@ def load_distribution(
     is returned with no ball loaded. A deep-groove bearing with clearance cannot carry an
     axial load alone before the clearance is taken up: the solution then finds the axial
     offset at which the balls engage."""
-    if not isinstance(bearing, BallBearing):
-        raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
-    fr = v.non_negative("radial_load", radial_load, "N")
-    fa = v.non_negative("axial_load", axial_load, "N")
+    v.instance("bearing", bearing, BallBearing)
+    k = ball_stiffness(bearing)
+    limit = max_load(bearing, k)
+    fr = _check_load("radial_load", radial_load, limit)
+    fa = _check_load("axial_load", axial_load, limit)
     theta = v.real("load_angle", load_angle, "rad")
     psi_c = v.real("cage_angle", cage_angle, "rad")
+    max_iter = v.iterations("max_iter", max_iter)
     applied = np.array([fr * math.cos(theta), fr * math.sin(theta), fa])
-    k = ball_stiffness(bearing)
     if fr == 0.0 and fa == 0.0 and bearing.clearance >= 0.0:
         _, jac, defl, q, alpha, _ = contact_forces(bearing, np.zeros(3), psi_c, k)
         return LoadDistribution(bearing, applied, psi_c, np.zeros(3), _ball_angles(bearing, psi_c),
                                 defl, q, alpha, -jac, 0.0, 0)
     d = _initial_guess(bearing, fr, fa, theta, k)
+    # the residual is a difference of ball forces: measured against the applied load and the
+    # preload's internal forces, both of which it carries to rounding
     tolerance = _TOL_REL * float(_norm(applied)) + _TOL_ABS
+    floor = tolerance + _TOL_REL * preload_force(bearing, k)  # reachable under any preload
+    norm = math.inf
     for it in range(1, max_iter + 1):  # noqa: B007 - the count is returned
         force, jac, *_ = contact_forces(bearing, d, psi_c, k)
         r = force + applied
@@ -189,21 +222,31 @@ def load_distribution(
         step = _newton_step(jac, r, d, bearing)
         # backtracking: accept the first step length that reduces the residual
         t = 1.0
+        reduced = False
         while t > 1e-6:
             trial = d + t * step
             f_trial = contact_forces(bearing, trial, psi_c, k)[0] + applied
             if _norm(f_trial) <= norm:  # equal: sliding freely inside the clearance
+                reduced = True
                 break
             t *= 0.5
+        if not reduced and norm <= floor:
+            break  # at the rounding floor of the preloaded balls' forces: converged
         d = trial
     else:
+        if norm <= floor:
+            return _result(bearing, applied, psi_c, d, k, max_iter)
         raise ValueError(
-            f"load_distribution did not reach equilibrium in {max_iter} iterations "
+            f"load_distribution did not reach equilibrium in max_iter={max_iter} iterations "
             f"(residual {norm:.3g} N for load {_norm(applied):.3g} N)"
         )
+    return _result(bearing, applied, psi_c, d, k, it)
+
+
+def _result(bearing, applied, psi_c, d, k, iterations):
     force, jac, defl, q, alpha, _ = contact_forces(bearing, d, psi_c, k)
     return LoadDistribution(bearing, applied, psi_c, d, _ball_angles(bearing, psi_c), defl, q,
-                            alpha, -jac, float(_norm(force + applied)), it)
+                            alpha, -jac, float(_norm(force + applied)), iterations)
 
 
 def _initial_guess(bearing, fr, fa, theta, k):
@@ -227,6 +270,9 @@ def _newton_step(jac, r, d, bearing):
     ball touches, the tangent of the clearance circle when only one does) get a push along
     the residual of a tenth of the radial clearance (at least 0.1 µm), so the ring slides
     until enough balls engage; the other directions take the Newton step."""
+    if not (np.all(np.isfinite(jac)) and np.all(np.isfinite(r))):
+        raise ValueError("load_distribution: the contact forces overflow (not finite) on the "
+                         "way to equilibrium; the load is too large for this bearing")
     u, sv, vt = np.linalg.svd(-jac)
     stiff = sv > 1e-9 * max(sv.max(), 1e-300)
     step = vt[stiff].T @ ((u[:, stiff].T @ r) / sv[stiff])
@@ -251,6 +297,8 @@ def solve_contact_statics(stiffness, load, links, start, *, max_iter: int = 100,
     shaft (n_links, 2) in N); raises ValueError when it does not converge."""
     K = np.asarray(stiffness, dtype=float)
     f = np.asarray(load, dtype=float)
+    max_iter = v.iterations("max_iter", max_iter)
+    rtol = v.in_range("rtol", rtol, 1e-15, 1e-2)
 
     def residual(q):
         r = f - K @ q

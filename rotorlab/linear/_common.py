@@ -17,9 +17,35 @@ def check_rotor(rotor) -> Rotor:
     return rotor
 
 
+def check_free_dofs(rotor: Rotor) -> None:
+    """Refuse a rotor whose joints fix every degree of freedom: it has nothing to move."""
+    if rotor.assembled.free.size == 0:
+        raise ValueError(f"rotor: its joints fix all {rotor.assembled.M.shape[0]} degrees of "
+                         "freedom, so it has no free degree of freedom to analyse (no modes, "
+                         "no response); remove a joint or use spherical joints")
+
+
+def solve_dynamic(matrix, rhs, name: str, value, unit: str):
+    """Solve the dynamic-stiffness system; a singular one (an undamped resonance, or the
+    rigid-body modes of an unsupported rotor at zero frequency) is a ValueError naming the
+    argument ``name`` = ``value`` that put it there."""
+    try:
+        with np.errstate(all="ignore"):
+            out = np.linalg.solve(matrix, rhs)
+    except np.linalg.LinAlgError:
+        out = None
+    if out is None or not np.all(np.isfinite(out)):
+        raise ValueError(
+            f"{name}={value:.6g} {unit}: the dynamic stiffness is singular there (an undamped "
+            "natural frequency, or a rigid-body mode of a rotor its supports leave free at "
+            "zero frequency), so the response is unbounded; step around it, add damping or "
+            "supports")
+    return out
+
+
 def check_speed(speed) -> float:
-    """A rotational speed in rad/s: finite and ≥ 0."""
-    return v.non_negative("speed", speed, "rad/s")
+    """A rotational speed in rad/s: finite, ≥ 0 and at most MAX_SPEED."""
+    return v.speed("speed", speed)
 
 
 def check_speeds(speeds) -> np.ndarray:
@@ -29,6 +55,9 @@ def check_speeds(speeds) -> np.ndarray:
         raise ValueError(f"speeds must be a non-empty 1-D array, got shape {s.shape}")
     if np.any(s < 0.0):
         raise ValueError(f"speeds contains {s[s < 0][0]:.6g} rad/s: speeds must be >= 0")
+    if np.any(s > v.MAX_SPEED):
+        raise ValueError(f"speeds contains {s[s > v.MAX_SPEED][0]:.6g} rad/s: speeds must be "
+                         f"at most {v.MAX_SPEED:g} rad/s")
     if s.size > 1 and np.any(np.diff(s) <= 0.0):
         i = int(np.argmax(np.diff(s) <= 0.0))
         raise ValueError(
@@ -42,6 +71,9 @@ def dof_index(rotor: Rotor, dof) -> int:
     """Global DOF index from an int or a (node, name) pair, name in u_x, u_y, phi_x, phi_y."""
     n = rotor.assembled.M.shape[0]
     if isinstance(dof, tuple):
+        if len(dof) != 2:
+            raise ValueError(f"dof={dof!r}: give a global index or (node, name), name one of "
+                             f"{', '.join(NODE_DOFS)}")
         node, name = dof
         v.integer("node", node, 0, rotor.n_nodes - 1)
         v.choice("dof name", name, NODE_DOFS)
@@ -105,6 +137,88 @@ def state_space_eig(M, K, C):
     lam, vec = lam[keep], vec[:n, keep]
     order = np.argsort(np.abs(lam))
     return lam[order], vec[:, order]
+
+
+#: Eigenvalues closer than this, relative to |λ|, form one degenerate cluster. Exact
+#: degeneracies (an axisymmetric rotor's x/y pairs) come out of LAPACK split by 1e-12 to 1e-10
+#: relative, in an order and a basis that depend on the BLAS kernel; a physical split this
+#: small is far below anything a model or a measurement resolves.
+DEGENERATE_RTOL = 1e-7
+#: Two members of a cluster whose gyroscopic slopes dω/dΩ differ by less than this are
+#: split by direction instead (dimensionless; a rotor whose mode tilts nothing, such as a
+#: disc at mid-span, has slope 0 for both members).
+SLOPE_TOL = 1e-6
+
+
+def canonical_degenerate_modes(lam, vec, M, G, x_map):
+    """Give every degenerate cluster of ``lam`` (sorted by |λ|) a basis and an order that
+    depend on the physics only, not on the CPU or the BLAS kernel.
+
+    The rule, applied to each cluster (|λ_i − λ_j| ≤ DEGENERATE_RTOL·|λ|):
+
+    1. The cluster's modes are M-orthonormalised and rotated to diagonalise the Hermitian
+       matrix i·VᴴGV, whose eigenvalues are 2·dω/dΩ, the first-order slopes of the
+       frequencies with speed Ω. So at rest each pair is the limit of the modes at the
+       lowest positive speed (circular whirl), ordered by slope: backward below forward,
+       as they are ordered as soon as the rotor turns.
+    2. Members whose slopes tie (no gyroscopic splitting) are rotated to diagonalise the
+       energy of their x translations ``x_map @ v`` and ordered x (horizontal) first.
+    3. Each vector's phase is fixed by its largest entry being real and positive.
+
+    ``vec`` holds displacement vectors in the coordinates of ``M`` and ``G``; ``x_map`` maps
+    them to the x translations of the shaft nodes. Eigenvalues keep their sorted order;
+    within a cluster they agree to DEGENERATE_RTOL, so the vectors are not re-associated.
+    """
+    n = lam.size
+    if n < 2:
+        return lam, vec
+    mag = np.abs(lam)
+    close = np.abs(np.diff(lam)) <= DEGENERATE_RTOL * np.maximum(mag[1:], 1e-300)
+    if not np.any(close):
+        return lam, vec
+    vec = np.array(vec, dtype=complex, copy=True)
+    start = 0
+    for i in range(1, n + 1):
+        if i < n and close[i - 1]:
+            continue
+        if i - start > 1:
+            vec[:, start:i] = _canonical_cluster(vec[:, start:i], M, G, x_map)
+        start = i
+    return lam, vec
+
+
+def _canonical_cluster(V, M, G, x_map):
+    gram = V.conj().T @ M @ V
+    try:
+        chol = np.linalg.cholesky(0.5 * (gram + gram.conj().T))
+    except np.linalg.LinAlgError:  # linearly dependent members: leave the cluster as it is
+        return V
+    V = np.linalg.solve(chol.conj(), V.T).T  # V L⁻ᴴ: M-orthonormal columns
+    slope = 1j * (V.conj().T @ G @ V)
+    mu, R = np.linalg.eigh(0.5 * (slope + slope.conj().T))
+    V = V @ R
+    start = 0
+    for i in range(1, mu.size + 1):
+        if i < mu.size and mu[i] - mu[i - 1] <= 2.0 * SLOPE_TOL:
+            continue
+        if i - start > 1:
+            X = x_map @ V[:, start:i]
+            energy = X.conj().T @ X
+            _, Rx = np.linalg.eigh(0.5 * (energy + energy.conj().T))
+            V[:, start:i] = V[:, start:i] @ Rx[:, ::-1]  # most horizontal first
+        start = i
+    big = np.argmax(np.abs(V) >= (1.0 - 1e-9) * np.abs(V).max(axis=0), axis=0)
+    phase = V[big, np.arange(V.shape[1])]
+    return V * (np.abs(phase) / np.where(np.abs(phase) > 0, phase, 1.0))
+
+
+def x_translation_map(rotor: Rotor, basis=None) -> np.ndarray:
+    """Rows of the free-DOF space (or of ``basis`` on it) that are x translations u_x."""
+    free = rotor.assembled.free
+    rows = np.flatnonzero(free % 4 == NODE_DOFS.index("u_x"))
+    if basis is None:
+        return np.eye(free.size)[rows]
+    return basis[rows]
 
 
 def rotor_rigid_body_filter(rotor: Rotor) -> tuple[int, float]:

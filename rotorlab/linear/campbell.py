@@ -21,11 +21,14 @@ from .. import _validate as v
 from .._blas import single_threaded_blas
 from ..rotor.model import Rotor
 from ._common import (
+    canonical_degenerate_modes,
+    check_free_dofs,
     check_rotor,
     check_speeds,
     rotor_rigid_body_filter,
     state_space_eig,
     whirl_direction,
+    x_translation_map,
 )
 
 
@@ -118,15 +121,22 @@ def campbell(
 ) -> CampbellResult:
     """Campbell diagram of ``rotor`` over ``speeds`` (rad/s, ≥ 0, strictly increasing).
 
-    Modes are tracked from speed to speed by their shapes (MAC) with a one-to-one assignment
-    (Hungarian algorithm), so no two branches claim the same mode. Rigid-body modes are left
-    out. ``orders`` are the excitation orders whose crossings are reported as critical speeds.
+    Branch numbering: branch j is the j-th flexible mode (by natural frequency) at the first
+    speed, degenerate pairs in the order of :class:`ModalResult` (at rest: backward before
+    forward, by continuity from the lowest positive speed). From there each branch follows
+    its mode from speed to speed by shape (MAC) with a one-to-one assignment (Hungarian
+    algorithm), so no two branches claim the same mode and a branch keeps its number through
+    crossings. Whirl labels at zero speed are those the branch has at the next speed.
+    Rigid-body modes are left out. ``orders`` are the excitation orders whose crossings are
+    reported as critical speeds.
     """
     rotor = check_rotor(rotor)
     speeds = check_speeds(speeds)
     n_modes = v.integer("n_modes", n_modes, 1, 1000)
     v.choice("method", method, ("reduced", "full"))
-    orders = tuple(v.positive("order", o) for o in np.atleast_1d(orders))
+    orders = tuple(v.positive("order", o) for o in np.atleast_1d(np.asarray(orders,
+                                                                            dtype=object)))
+    check_free_dofs(rotor)
     M, K, C, G = rotor.assembled.reduced()
     n_free = M.shape[0]
     if method == "reduced":
@@ -142,6 +152,7 @@ def campbell(
     # rows of phi that give the shaft translations, for whirl labels
     to_full = np.zeros((n_all, phi.shape[1]))
     to_full[free] = phi
+    x_map = x_translation_map(rotor, phi)
 
     _, threshold = rotor_rigid_body_filter(rotor)
     n_keep = n_modes + 4  # candidates per speed, so a branch can be followed past a crossing
@@ -151,6 +162,7 @@ def campbell(
     previous = None
     for k, speed in enumerate(speeds):
         lam, vec = state_space_eig(Mr, Kr, Cr + speed * Gr)
+        lam, vec = canonical_degenerate_modes(lam, vec, Mr, Gr, x_map)
         keep = np.abs(lam) >= threshold
         lam, vec = lam[keep][:n_keep], vec[:, keep][:, :n_keep]
         if lam.size < n_modes:

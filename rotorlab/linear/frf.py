@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import _validate as v
 from ..rotor.model import Rotor
-from ._common import check_rotor, check_speed, dof_index
+from ._common import check_free_dofs, check_rotor, check_speed, dof_index, solve_dynamic
 
 KINDS = {"receptance": "m/N", "mobility": "m/(N·s)", "inertance": "m/(N·s²)"}
 
@@ -44,8 +44,10 @@ def frf(rotor: Rotor, speed: float, freqs, input_dof, output_dof,
     speed = check_speed(speed)
     v.choice("kind", kind, tuple(KINDS))
     f = v.real_array("freqs", freqs, "Hz")
-    if f.ndim != 1 or np.any(f < 0):
-        raise ValueError("freqs must be a 1-D array of frequencies >= 0 Hz")
+    if f.ndim != 1 or f.size == 0 or np.any(f < 0) or np.any(f > v.MAX_FREQUENCY):
+        raise ValueError(f"freqs={freqs!r:.80}: it must be a non-empty 1-D array of "
+                         f"frequencies in [0, {v.MAX_FREQUENCY:g}] Hz")
+    check_free_dofs(rotor)
     i_in, i_out = dof_index(rotor, input_dof), dof_index(rotor, output_dof)
     asm = rotor.assembled
     free = list(asm.free)
@@ -59,6 +61,7 @@ def frf(rotor: Rotor, speed: float, freqs, input_dof, output_dof,
     out = np.empty(f.size, dtype=complex)
     for k, fk in enumerate(f):
         w = 2.0 * math.pi * fk
-        h = np.linalg.solve(K - w**2 * M + 1j * w * (C + speed * G), unit)[b]
+        h = solve_dynamic(K - w**2 * M + 1j * w * (C + speed * G), unit, "freqs", fk,
+                          "Hz")[b]
         out[k] = h * (1.0 if kind == "receptance" else 1j * w if kind == "mobility" else -w**2)
     return FRFResult(f, out, kind, KINDS[kind], i_in, i_out, speed)

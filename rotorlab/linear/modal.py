@@ -11,18 +11,27 @@ from .. import _validate as v
 from .._blas import single_threaded_blas
 from ..rotor.model import Rotor
 from ._common import (
+    canonical_degenerate_modes,
+    check_free_dofs,
     check_rotor,
     check_speed,
     expand,
     rotor_rigid_body_filter,
     state_space_eig,
     whirl_direction,
+    x_translation_map,
 )
 
 
 @dataclass(frozen=True)
 class ModalResult:
     """Modes of ``rotor`` spinning at ``speed`` (rad/s), sorted by natural frequency.
+
+    Degenerate modes (an axisymmetric rotor's pairs, equal to 1e-7 relative) have a defined
+    order and basis, the same on every machine
+    (:func:`rotorlab.linear._common.canonical_degenerate_modes`): at rest each pair is the
+    limit of the spinning rotor's modes, backward whirl before forward; pairs that speed does
+    not split (no gyroscopic coupling) are planar, horizontal (x) before vertical.
 
     eigenvalues : λ = −ζω_n + iω_d (1/s), one per mode (positive imaginary part).
     frequencies_hz : damped natural frequencies ω_d/2π, Hz.
@@ -104,15 +113,20 @@ def modal(rotor: Rotor, speed: float = 0.0, n_modes: int | None = None, *,
         n_modes = v.integer("n_modes", n_modes, 1, None)
     method = method or ("full" if n_modes is None else "reduced")
     v.choice("method", method, ("full", "reduced"))
+    if n_basis is not None:
+        n_basis = v.integer("n_basis", n_basis, 1, None)
+    check_free_dofs(rotor)
     M, K, C, G = rotor.assembled.reduced()
     if method == "reduced":
         from .campbell import default_basis_size, projected_system
 
         phi, Mr, Kr, Cr, Gr = projected_system(rotor, n_basis or default_basis_size(n_modes or 8))
         lam, vec = state_space_eig(Mr, Kr, Cr + speed * Gr)
+        lam, vec = canonical_degenerate_modes(lam, vec, Mr, Gr, x_translation_map(rotor, phi))
         vec = phi @ vec
     else:
         lam, vec = state_space_eig(M, K, C + speed * G)
+        lam, vec = canonical_degenerate_modes(lam, vec, M, G, x_translation_map(rotor))
     n_rigid, threshold = rotor_rigid_body_filter(rotor)
     flexible = np.abs(lam) >= threshold
     lam, vec = lam[flexible], vec[:, flexible]

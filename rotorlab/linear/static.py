@@ -37,6 +37,23 @@ class StaticResult:
         return self.displacements[:, 1]
 
 
+#: Largest nodal load accepted in ``extra_loads``, N or N·m.
+MAX_LOAD = 1e12
+
+
+def _extra_loads(extra_loads, n: int) -> np.ndarray:
+    """A finite load vector of length n (N, N·m), each entry at most MAX_LOAD."""
+    extra = v.real_array("extra_loads", extra_loads, "N")
+    if extra.shape != (n,):
+        raise ValueError(f"extra_loads has shape {extra.shape}: it must be a vector of length "
+                         f"{n} (one entry per DOF, N and N·m)")
+    if np.any(np.abs(extra) > MAX_LOAD):
+        bad = extra[np.abs(extra) > MAX_LOAD][0]
+        raise ValueError(f"extra_loads contains {bad:.6g} N: entries must be at most "
+                         f"{MAX_LOAD:g} N (N·m) in magnitude")
+    return extra
+
+
 @single_threaded_blas()
 def static_deflection(rotor: Rotor, extra_loads=None, *, gravity: bool = True) -> StaticResult:
     """Solve K q = f for gravity acting in −y (if ``gravity``), the supports' constant forces
@@ -44,16 +61,14 @@ def static_deflection(rotor: Rotor, extra_loads=None, *, gravity: bool = True) -
     and N·m. Raises if the supports leave a rigid-body motion (K singular): a rotor must be
     supported to carry a static load."""
     rotor = check_rotor(rotor)
+    gravity = v.flag("gravity", gravity)
     asm = rotor.assembled
     f = asm.static_load.copy() if gravity else asm.static_load - asm.gravity
     if extra_loads is not None:
-        extra = np.asarray(extra_loads, dtype=float)
-        if extra.shape != f.shape or not np.all(np.isfinite(extra)):
-            raise ValueError(f"extra_loads must be a finite vector of length {f.size}")
-        f = f + extra
+        f = f + _extra_loads(extra_loads, f.size)
     K = asm.K[np.ix_(asm.free, asm.free)]
     ks = 0.5 * (K + K.T)
-    evals = np.linalg.eigvalsh(ks)
+    evals = np.linalg.eigvalsh(ks) if K.size else np.ones(1)  # joints may hold every DOF
     if evals.min() <= 1e-12 * max(abs(evals).max(), 1.0):
         raise ValueError(
             "the rotor is not statically supported: its stiffness matrix is singular "
@@ -61,6 +76,7 @@ def static_deflection(rotor: Rotor, extra_loads=None, *, gravity: bool = True) -
         )
     q = np.zeros(f.size)
     q[asm.free] = np.linalg.solve(K, f[asm.free])
+    v.finite_result("extra_loads", q, "the static deflection")
     residual = asm.K @ q - f  # nonzero only on the constrained DOFs: the joint reactions
     reactions = np.zeros((len(rotor.supports), 2))
     for i, s in enumerate(rotor.supports):
@@ -98,6 +114,10 @@ def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
     from ..bearing.load import solve_contact_statics
 
     rotor = check_rotor(rotor)
+    max_iter = v.iterations("max_iter", max_iter)
+    if housings is not None and not isinstance(housings, dict):
+        raise TypeError(f"housings must be a dict {{node: (k_x, k_y[, mass])}}, got "
+                        f"{type(housings).__name__}")
     indices = [i for i, s in enumerate(rotor.supports) if isinstance(s, BallBearingSupport)]
     if not indices:
         return rotor
@@ -125,10 +145,8 @@ def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
     K = asm.K[np.ix_(asm.free, asm.free)]
     f = asm.static_load[asm.free].copy()
     if extra_loads is not None:
-        extra = np.asarray(extra_loads, dtype=float)
         n_rotor = rotor.assembled.M.shape[0]
-        if extra.shape != (n_rotor,) or not np.all(np.isfinite(extra)):
-            raise ValueError(f"extra_loads must be a finite vector of length {n_rotor}")
+        extra = _extra_loads(extra_loads, n_rotor)
         padded = np.zeros(asm.M.shape[0])
         padded[:n_rotor] = extra
         f += padded[asm.free]

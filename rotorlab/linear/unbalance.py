@@ -9,7 +9,7 @@ import numpy as np
 from ..rotor.components import Unbalance
 from ..rotor.model import Rotor
 from ..rotor.supports import Housing, LinearBearing
-from ._common import check_rotor, check_speeds, expand
+from ._common import check_free_dofs, check_rotor, check_speeds, expand, solve_dynamic
 
 
 @dataclass(frozen=True)
@@ -53,6 +53,7 @@ def unbalance_response(rotor: Rotor, speeds, unbalance) -> UnbalanceResponse:
     items = _coerce_unbalance(unbalance)
     if not items:
         raise ValueError("unbalance must name at least one (node, mass·radius, phase)")
+    check_free_dofs(rotor)
     for i, u in enumerate(items):
         if u.node >= rotor.n_nodes:
             raise ValueError(f"unbalance[{i}].node={u.node}: the shaft has nodes 0 … "
@@ -68,8 +69,11 @@ def unbalance_response(rotor: Rotor, speeds, unbalance) -> UnbalanceResponse:
     response = np.empty((speeds.size, rotor.n_nodes, 2), dtype=complex)
     forces = np.full((speeds.size, len(rotor.supports), 2), np.nan, dtype=complex)
     for k, w in enumerate(speeds):
-        dyn = K - w**2 * M + 1j * w * (C + w * G)
-        q = expand(rotor, np.linalg.solve(dyn, w**2 * f_free))
+        if w == 0.0:  # at rest the unbalance exerts no force: no response
+            q = np.zeros(n_all, dtype=complex)
+        else:
+            dyn = K - w**2 * M + 1j * w * (C + w * G)
+            q = expand(rotor, solve_dynamic(dyn, w**2 * f_free, "speeds", w, "rad/s"))
         response[k, :, 0] = q[0 : 4 * rotor.n_nodes : 4]
         response[k, :, 1] = q[1 : 4 * rotor.n_nodes : 4]
         for i, s in enumerate(rotor.supports):
@@ -81,6 +85,9 @@ def _coerce_unbalance(unbalance) -> tuple[Unbalance, ...]:
     """One Unbalance, one (node, m·e, phase) tuple, or a list of either."""
     if isinstance(unbalance, Unbalance):
         return (unbalance,)
+    if not isinstance(unbalance, list | tuple):
+        raise TypeError(f"unbalance must be an Unbalance, a (node, mass·radius, phase) tuple or "
+                        f"a list of them, got {type(unbalance).__name__} {unbalance!r:.80}")
     if isinstance(unbalance, tuple) and unbalance and isinstance(unbalance[0], int | np.integer):
         return (Unbalance.coerce(unbalance),)
     return tuple(Unbalance.coerce(u) for u in unbalance)

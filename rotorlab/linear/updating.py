@@ -14,6 +14,13 @@ from scipy.optimize import least_squares
 from .. import _validate as v
 from .modal import ModalResult
 
+#: A fitted parameter within this distance of a bound in log space, |ln p − ln bound|,
+#: "ended on a bound" (0.01 ≈ 1 %). The optimiser approaches an active bound only to its
+#: termination tolerance (housing_kx of the thesis rig stops at 0.99992e9 or 1e9 depending on
+#: the BLAS kernel), so an exact comparison would make the verdict machine-dependent; 1 % is
+#: far below what five frequencies resolve and far above where termination leaves a value.
+AT_BOUND_TOLERANCE = 0.01
+
 
 def bending_frequencies(result: ModalResult, n_per_direction: int = 2):
     """(horizontal, vertical) bending frequencies (Hz), the lowest ``n_per_direction`` modes
@@ -47,7 +54,11 @@ class FitResult:
     frequencies_hz : model frequencies at the fitted parameters; measured_hz;
     errors_percent : 100 (model − measured)/measured; sensitivity : (n_freq, n_params)
     array of ∂ln f/∂ln p (a 1 % change of parameter j moves frequency i by that many %);
-    at_bound : names of parameters that ended on a bound; success, message, evaluations.
+    at_bound : names of parameters that ended on a bound, i.e. within
+        :data:`AT_BOUND_TOLERANCE` of it in the log space the fit works in (1 %: where the
+        optimiser stops within that distance depends on its termination and on the machine's
+        arithmetic, not on the data, which want the parameter at or beyond the bound);
+    success, message, evaluations.
     """
 
     parameters: dict
@@ -108,7 +119,7 @@ def update_model(evaluate: Callable[[dict], np.ndarray], measured, initial: dict
         bumped[name] = params[name] * 1.01
         sens[:, j] = (np.asarray(evaluate(bumped)) / f - 1.0) * 100.0  # % per 1 %
     at_bound = tuple(n for n, xi, a, b in zip(names, x, np.log(lo), np.log(hi), strict=True)
-                     if xi <= a + 1e-6 or xi >= b - 1e-6)
+                     if xi <= a + AT_BOUND_TOLERANCE or xi >= b - AT_BOUND_TOLERANCE)
     return FitResult(params, dict(initial), dict(bounds), f, measured,
                      100.0 * (f / measured - 1.0), sens, at_bound, bool(success), str(message),
                      int(nfev))

@@ -24,9 +24,9 @@ class Disc:
 
     def __post_init__(self):
         v.integer("node", self.node, 0, None)
-        v.positive("mass", self.mass, "kg")
-        v.non_negative("polar_inertia", self.polar_inertia, "kg·m²")
-        v.non_negative("diametral_inertia", self.diametral_inertia, "kg·m²")
+        v.bounded("mass", self.mass, v.MAX_MASS, "kg", kind="positive")
+        v.bounded("polar_inertia", self.polar_inertia, v.MAX_INERTIA, "kg·m²")
+        v.bounded("diametral_inertia", self.diametral_inertia, v.MAX_INERTIA, "kg·m²")
 
     @classmethod
     def from_geometry(cls, node: int, outer_diameter: float, width: float,
@@ -34,9 +34,11 @@ class Disc:
                       name: str = "") -> Disc:
         """A cylinder of ``width`` (m) between ``inner_diameter`` and ``outer_diameter`` (m):
         m = ρπ(D² − d²)w/4, Iₚ = m(D² + d²)/8, I_d = Iₚ/2 + m w²/12."""
-        v.positive("outer_diameter", outer_diameter, "m")
-        v.positive("width", width, "m")
-        v.non_negative("inner_diameter", inner_diameter, "m")
+        outer_diameter = v.bounded("outer_diameter", outer_diameter, v.MAX_LENGTH, "m",
+                                   kind="positive")
+        width = v.bounded("width", width, v.MAX_LENGTH, "m", kind="positive")
+        inner_diameter = v.non_negative("inner_diameter", inner_diameter, "m")
+        v.instance("material", material, Material, "rotorlab Material")
         if inner_diameter >= outer_diameter:
             raise ValueError(f"inner_diameter={inner_diameter:.6g} m: it must be smaller than "
                              f"outer_diameter={outer_diameter:.6g} m")
@@ -59,7 +61,7 @@ class PointMass:
 
     def __post_init__(self):
         v.integer("node", self.node, 0, None)
-        v.positive("mass", self.mass, "kg")
+        v.bounded("mass", self.mass, v.MAX_MASS, "kg", kind="positive")
 
 
 @dataclass(frozen=True)
@@ -73,7 +75,7 @@ class Unbalance:
 
     def __post_init__(self):
         v.integer("node", self.node, 0, None)
-        v.non_negative("magnitude", self.magnitude, "kg·m")
+        v.bounded("magnitude", self.magnitude, v.MAX_MASS, "kg·m")
         v.real("phase", self.phase, "rad")
 
     @classmethod
@@ -81,6 +83,9 @@ class Unbalance:
         """Accept an Unbalance or a tuple (node, magnitude[, phase])."""
         if isinstance(item, Unbalance):
             return item
+        if not isinstance(item, list | tuple):
+            raise TypeError(f"unbalance entries must be Unbalance or (node, mass·radius, "
+                            f"phase), got {type(item).__name__} {item!r}")
         try:
             return cls(*item)
         except TypeError as exc:

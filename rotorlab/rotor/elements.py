@@ -37,6 +37,9 @@ _SIGN_Y = np.array([1.0, -1.0, 1.0, -1.0])
 
 
 SHEAR_FORMULAS = ("cowper", "hutchinson")
+#: Shortest section and thinnest shaft accepted, m (a micrometre: the element matrices,
+#: ∝ 1/L³ and d⁴, stay far from overflow and underflow).
+MIN_LENGTH = 1e-6
 
 
 def shear_coefficient(inner_diameter: float, outer_diameter: float, poisson_ratio: float,
@@ -81,8 +84,10 @@ class ShaftSection:
     n_elements: int = 1
 
     def __post_init__(self):
-        v.positive("length", self.length, "m")
-        v.positive("outer_diameter", self.outer_diameter, "m")
+        v.in_range("length", v.positive("length", self.length, "m"), MIN_LENGTH, v.MAX_LENGTH,
+                   "m")
+        v.in_range("outer_diameter", v.positive("outer_diameter", self.outer_diameter, "m"),
+                   MIN_LENGTH, v.MAX_LENGTH, "m")
         v.non_negative("inner_diameter", self.inner_diameter, "m")
         if self.inner_diameter >= self.outer_diameter:
             raise ValueError(

@@ -70,19 +70,24 @@ class JeffcottRotor:
     support_stiffness_y: float = math.inf
 
     def __post_init__(self):
-        v.positive("mass", self.mass, "kg")
-        v.positive("shaft_stiffness", self.shaft_stiffness, "N/m")
-        v.non_negative("eccentricity", self.eccentricity, "m")
-        v.non_negative("damping", self.damping, "N·s/m")
+        v.bounded("mass", self.mass, v.MAX_MASS, "kg", kind="positive")
+        v.bounded("shaft_stiffness", self.shaft_stiffness, v.MAX_COEFFICIENT, "N/m",
+                  kind="positive")
+        v.bounded("eccentricity", self.eccentricity, v.MAX_LENGTH, "m")
+        v.bounded("damping", self.damping, v.MAX_COEFFICIENT, "N·s/m")
         for name in ("support_stiffness_x", "support_stiffness_y"):
-            value = getattr(self, name)
-            if not (isinstance(value, int | float) and value > 0):
-                raise ValueError(f"{name}={value!r} N/m: it must be > 0 (math.inf for rigid)")
+            value = v.positive_or_inf(name, getattr(self, name), "N/m")
+            if math.isfinite(value):
+                v.bounded(name, value, v.MAX_COEFFICIENT, "N/m (math.inf for rigid)")
+            object.__setattr__(self, name, value)
 
     @classmethod
     def from_damping_ratio(cls, mass, shaft_stiffness, damping_ratio, **kw) -> JeffcottRotor:
         """Damping from the ratio ζ = c / (2√(k_s m)) of the rotor on rigid supports."""
-        v.non_negative("damping_ratio", damping_ratio)
+        mass = v.bounded("mass", mass, v.MAX_MASS, "kg", kind="positive")
+        shaft_stiffness = v.bounded("shaft_stiffness", shaft_stiffness, v.MAX_COEFFICIENT,
+                                    "N/m", kind="positive")
+        damping_ratio = v.bounded("damping_ratio", damping_ratio, 1e3)
         return cls(mass, shaft_stiffness,
                    damping=2.0 * damping_ratio * math.sqrt(shaft_stiffness * mass), **kw)
 
@@ -108,8 +113,9 @@ class JeffcottRotor:
     def response(self, speed):
         """Complex amplitudes (X, Y) of the disc centre (m, 0-peak) at ``speed`` (rad/s)."""
         w = v.real_array("speed", speed, "rad/s")
-        if np.any(w < 0):
-            raise ValueError("speed must be >= 0 rad/s")
+        if np.any(w < 0) or np.any(w > v.MAX_SPEED):
+            bad = w[(w < 0) | (w > v.MAX_SPEED)].ravel()[0]
+            raise ValueError(f"speed={bad:.6g} rad/s: it must lie in [0, {v.MAX_SPEED:g}] rad/s")
         f = self.mass * self.eccentricity * w**2
         dx = self.stiffness_x - self.mass * w**2 + 1j * self.damping * w
         dy = self.stiffness_y - self.mass * w**2 + 1j * self.damping * w
@@ -130,6 +136,8 @@ class JeffcottRotor:
 
     def orbit(self, speed: float, n_points: int = 121):
         """(x, y) of the disc centre over one revolution (m)."""
+        speed = v.speed("speed", speed)
+        n_points = v.integer("n_points", n_points, 2, 1_000_000)
         x, y = self.response(speed)
         t = np.linspace(0.0, 2.0 * math.pi, n_points)
         e = np.exp(1j * t)
@@ -169,11 +177,13 @@ class OverhungDisc:
     diametral_inertia: float
 
     def __post_init__(self):
-        v.positive("length", self.length, "m")
-        v.positive("bending_stiffness", self.bending_stiffness, "N·m²")
-        v.positive("mass", self.mass, "kg")
-        v.non_negative("polar_inertia", self.polar_inertia, "kg·m²")
-        v.positive("diametral_inertia", self.diametral_inertia, "kg·m²")
+        v.in_range("length", v.positive("length", self.length, "m"), 1e-6, v.MAX_LENGTH, "m")
+        v.bounded("bending_stiffness", self.bending_stiffness, v.MAX_COEFFICIENT, "N·m²",
+                  kind="positive")
+        v.bounded("mass", self.mass, v.MAX_MASS, "kg", kind="positive")
+        v.bounded("polar_inertia", self.polar_inertia, v.MAX_INERTIA, "kg·m²")
+        v.bounded("diametral_inertia", self.diametral_inertia, v.MAX_INERTIA, "kg·m²",
+                  kind="positive")
 
     @property
     def stiffness(self) -> np.ndarray:
@@ -185,7 +195,7 @@ class OverhungDisc:
     def frequencies(self, speed: float):
         """(forward, backward) natural frequencies in rad/s at spin ``speed`` (rad/s), each
         sorted ascending (two of each)."""
-        speed = v.non_negative("speed", speed, "rad/s")
+        speed = v.speed("speed", speed)
         (k11, k12), (_, k22) = self.stiffness
         m, ip, i_d = self.mass, self.polar_inertia, self.diametral_inertia
         # expand (k11 − m w²)(k22 − Id w² + Ip S w) − k12² in powers of w

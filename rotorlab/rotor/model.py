@@ -120,10 +120,17 @@ class Rotor:
             object.__setattr__(self, attr, tuple(value))
         if not self.shaft:
             raise ValueError("shaft must contain at least one ShaftSection")
+        for attr in ("shear", "gyroscopic", "rotary_inertia"):
+            v.flag(attr, getattr(self, attr))
+        if not isinstance(self.name, str):
+            raise TypeError(f"name must be a string, got {type(self.name).__name__}")
         for i, s in enumerate(self.shaft):
             if not isinstance(s, ShaftSection):
                 raise TypeError(f"shaft[{i}] must be a ShaftSection, got {type(s).__name__}")
         n_nodes = self.n_nodes
+        # the dense matrices of the assembly (M, K, C, G and their working copies): refuse a
+        # mesh they would not fit in before allocating them
+        v.allocation("n_elements", self.n_elements, 8 * (4 * n_nodes + 2 * len(self.supports)) ** 2)
         for i, d in enumerate(self.discs):
             if not isinstance(d, Disc):
                 raise TypeError(f"discs[{i}] must be a Disc, got {type(d).__name__}")

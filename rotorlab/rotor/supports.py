@@ -42,20 +42,21 @@ class LinearBearing:
 
     def __post_init__(self):
         v.integer("node", self.node, 0, None)
-        v.non_negative("kxx", self.kxx, "N/m")
+        top = v.MAX_COEFFICIENT
+        v.bounded("kxx", self.kxx, top, "N/m")
         if self.kyy is None:
             object.__setattr__(self, "kyy", float(self.kxx))
-        v.non_negative("kyy", self.kyy, "N/m")
-        v.real("kxy", self.kxy, "N/m")
-        v.real("kyx", self.kyx, "N/m")
-        v.non_negative("cxx", self.cxx, "N·s/m")
+        v.bounded("kyy", self.kyy, top, "N/m")
+        v.bounded("kxy", self.kxy, top, "N/m", kind="real")
+        v.bounded("kyx", self.kyx, top, "N/m", kind="real")
+        v.bounded("cxx", self.cxx, top, "N·s/m")
         if self.cyy is None:
             object.__setattr__(self, "cyy", float(self.cxx))
-        v.non_negative("cyy", self.cyy, "N·s/m")
-        v.real("cxy", self.cxy, "N·s/m")
-        v.real("cyx", self.cyx, "N·s/m")
-        v.non_negative("tilt_stiffness", self.tilt_stiffness, "N·m/rad")
-        v.non_negative("tilt_damping", self.tilt_damping, "N·m·s/rad")
+        v.bounded("cyy", self.cyy, top, "N·s/m")
+        v.bounded("cxy", self.cxy, top, "N·s/m", kind="real")
+        v.bounded("cyx", self.cyx, top, "N·s/m", kind="real")
+        v.bounded("tilt_stiffness", self.tilt_stiffness, top, "N·m/rad")
+        v.bounded("tilt_damping", self.tilt_damping, top, "N·m·s/rad")
 
     @property
     def stiffness(self) -> np.ndarray:
@@ -114,11 +115,9 @@ class Housing:
     def __post_init__(self):
         if not isinstance(self.bearing, LinearBearing):
             raise TypeError("bearing must be a LinearBearing (the link between shaft and housing)")
-        v.positive("mass", self.mass, "kg")
-        v.non_negative("kxx", self.kxx, "N/m")
-        v.non_negative("kyy", self.kyy, "N/m")
-        v.non_negative("cxx", self.cxx, "N·s/m")
-        v.non_negative("cyy", self.cyy, "N·s/m")
+        v.bounded("mass", self.mass, v.MAX_MASS, "kg", kind="positive")
+        for name, unit in (("kxx", "N/m"), ("kyy", "N/m"), ("cxx", "N·s/m"), ("cyy", "N·s/m")):
+            v.bounded(name, getattr(self, name), v.MAX_COEFFICIENT, unit)
 
     @property
     def node(self) -> int:
@@ -148,10 +147,10 @@ class Belt:
 
     def __post_init__(self):
         v.integer("node", self.node, 0, None)
-        v.non_negative("stiffness", self.stiffness, "N/m")
+        v.bounded("stiffness", self.stiffness, v.MAX_COEFFICIENT, "N/m")
         v.real("angle", self.angle, "rad")
-        v.non_negative("damping", self.damping, "N·s/m")
-        v.non_negative("pull", self.pull, "N")
+        v.bounded("damping", self.damping, v.MAX_COEFFICIENT, "N·s/m")
+        v.bounded("pull", self.pull, v.MAX_COEFFICIENT, "N")
 
     @property
     def static_force(self) -> np.ndarray:
@@ -188,13 +187,11 @@ class BallBearingSupport:
         if not isinstance(self.bearing, BallBearing):
             raise TypeError(f"bearing must be a BallBearing, got {type(self.bearing).__name__}")
         if self.load is not None:
-            load = tuple(v.real(f"load[{i}]", x, "N") for i, x in enumerate(self.load))
-            if len(load) != 2:
-                raise ValueError(f"load={self.load!r}: it must be (F_x, F_y) in N")
+            load = tuple(float(x) for x in v.vector("load", self.load, 2, "N"))
             object.__setattr__(self, "load", load)
-        v.non_negative("tilt_stiffness", self.tilt_stiffness, "N·m/rad")
-        v.non_negative("damping", self.damping, "N·s/m")
-        v.non_negative("tilt_damping", self.tilt_damping, "N·m·s/rad")
+        v.bounded("tilt_stiffness", self.tilt_stiffness, v.MAX_COEFFICIENT, "N·m/rad")
+        v.bounded("damping", self.damping, v.MAX_COEFFICIENT, "N·s/m")
+        v.bounded("tilt_damping", self.tilt_damping, v.MAX_COEFFICIENT, "N·m·s/rad")
 
     @property
     def stiffness(self) -> np.ndarray:

@@ -247,7 +247,17 @@ def band_pass(x: np.ndarray, fs: float, band: tuple[float, float], order: int) -
     edge) of the last axis."""
     sos = sps.butter(order, band, btype="bandpass", fs=fs, output="sos")
     padlen = min(3 * (2 * len(sos) + 1), x.shape[-1] - 1)
-    return sps.sosfiltfilt(sos, x, axis=-1, padlen=padlen)
+    try:
+        with np.errstate(all="ignore"):
+            out = sps.sosfiltfilt(sos, x, axis=-1, padlen=padlen)
+    except np.linalg.LinAlgError:
+        out = None
+    if out is None or not np.all(np.isfinite(out)):
+        raise ValueError(
+            f"band=({band[0]:.6g}, {band[1]:.6g}) Hz: a Butterworth band-pass of order {order} "
+            f"cannot be realised that narrow or that close to 0 Hz at fs={fs:.6g} Hz (its "
+            "poles sit on the unit circle to rounding); widen the band or move it up")
+    return out
 
 
 def envelope_spectrum(x, fs, *, band=None, filter_order=4, squared=False, window="hann",

@@ -127,7 +127,7 @@ def _amplitude_of(spec, channel) -> tuple[np.ndarray, np.ndarray]:
             raise ValueError(f"spectrum has {a.shape[0]} channels: give channel= in "
                              f"[0, {a.shape[0] - 1}]")
         a = a[v.integer("channel", channel, 0, a.shape[0] - 1)]
-    elif channel not in (None, 0):
+    elif channel is not None and v.integer("channel", channel) != 0:
         raise ValueError(f"channel={channel!r}: the spectrum has one channel")
     return f, a
 
@@ -155,7 +155,7 @@ def match_peaks(spectrum, lines, tolerance_hz, *, min_snr_db=10.0, pick="largest
     f, a = _amplitude_of(spectrum, channel)
     expected, labels = _expected(lines)
     tol = v.positive("tolerance_hz", tolerance_hz, "Hz")
-    min_snr = v.real("min_snr_db", min_snr_db, "dB")
+    min_snr = v.in_range("min_snr_db", min_snr_db, -300.0, 300.0, "dB")
     v.choice("pick", pick, PICKS)
     peaks, _ = sps.find_peaks(a)
     df = f[1] - f[0] if f.size > 1 else tol

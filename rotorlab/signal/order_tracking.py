@@ -65,6 +65,7 @@ DEFAULT_OVERSAMPLING = 2.56  # samples_per_rev / max_order by default (analysers
 SPLINE_FRACTION = 0.05  # upsample in time until f_pass ≤ this × the sampling rate
 MAX_FINE_SAMPLES = 2**25  # cap on the fine angle grid (268 MB of float64 per channel)
 TACHO_METHODS = ("cubic", "linear")
+MAX_TAPS = 2**22  # longest anti-alias FIR filter (32 MiB), taps
 
 
 # ---------------------------------------------------------------- results
@@ -248,6 +249,11 @@ def _kaiser_lowpass(f_pass: float, f_stop: float, rate: float) -> np.ndarray:
     (Hz or orders, with ``rate`` in the same unit per sample), ATTENUATION_DB."""
     numtaps, beta = sps.kaiserord(ATTENUATION_DB, (f_stop - f_pass) / (rate / 2.0))
     numtaps += 1 - numtaps % 2
+    if numtaps > MAX_TAPS:
+        raise ValueError(
+            f"max_order: its transition band ({f_stop - f_pass:.3g} against a rate of "
+            f"{rate:.3g} per sample) needs an anti-alias filter of {numtaps:.3g} taps, more "
+            f"than {MAX_TAPS}; raise max_order (or lower fs)")
     return sps.firwin(numtaps, 0.5 * (f_pass + f_stop), window=("kaiser", beta), fs=rate)
 
 
@@ -445,6 +451,8 @@ def tacho_to_angle(pulse_times, pulses_per_rev, t, *, method="cubic") -> np.ndar
 
 def _linear_extrapolating(t, tp, angles):
     """Piecewise-linear interpolation, extended with the end intervals' slopes."""
+    if np.ndim(t) == 0:
+        return float(_linear_extrapolating(np.atleast_1d(t), tp, angles)[0])
     out = np.interp(t, tp, angles)
     lo, hi = t < tp[0], t > tp[-1]
     out[lo] = angles[0] + (t[lo] - tp[0]) * (angles[1] - angles[0]) / (tp[1] - tp[0])

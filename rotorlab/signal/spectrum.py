@@ -28,6 +28,8 @@ import scipy.signal as sps
 from .. import _validate as v
 
 MIN_SAMPLES = 16
+#: Sampling rates accepted, Hz (their reciprocals and the spectral scalings stay finite).
+MIN_FS, MAX_FS = 1e-9, 1e12
 DETRENDS = ("constant", "linear", None)
 # amplitudes below reference × DB_FLOOR are shown at 20·log10(DB_FLOOR) = −300 dB, not −inf
 DB_FLOOR = 1e-15
@@ -37,15 +39,15 @@ DB_FLOOR = 1e-15
 
 
 def check_fs(fs) -> float:
-    """Sampling rate ``fs`` in Hz, finite and > 0."""
-    return v.positive("fs", fs, "Hz")
+    """Sampling rate ``fs`` in Hz, finite, > 0 and within MAX_FS."""
+    return v.in_range("fs", v.positive("fs", fs, "Hz"), MIN_FS, MAX_FS, "Hz")
 
 
 def check_signal(x, name: str = "x", min_samples: int = MIN_SAMPLES,
                  purpose: str = "") -> np.ndarray:
     """A real, finite float array of shape (n_t,) or (n_channels, n_t) with n_t ≥ min_samples
     (``purpose`` completes the message: "at least 64 are needed <purpose>")."""
-    if np.iscomplexobj(x):
+    if isinstance(x, np.ndarray) and np.iscomplexobj(x):
         raise TypeError(f"{name} must be real-valued, got a complex array")
     arr = v.real_array(name, x)
     if arr.ndim not in (1, 2):
@@ -174,6 +176,8 @@ def spectrum(x, fs, *, window="hann", detrend="constant", nfft=None) -> Spectrum
     x = check_signal(x)
     n = x.shape[-1]
     nfft = n if nfft is None else v.integer("nfft", nfft, n, 2**31)
+    # the zero-padded signal and its transform (complex: two doubles a bin), per channel
+    v.allocation("nfft", nfft, 2.0 * nfft * (x.shape[0] if x.ndim == 2 else 1))
     w = window_array(window, n)
     x = _detrend(x, detrend)
     coefficients = np.fft.rfft(x * w, n=nfft, axis=-1)

@@ -18,10 +18,29 @@ from ..bearing.kinematics import BearingFrequencies, bearing_frequencies
 from ..bearing.load import load_distribution
 from ..bearing.stiffness import bearing_stiffness
 from . import _kernels as kern
+from .defects import Spall, Waviness
 from .pack import HousingModel, pack_defects, pack_params, pack_waviness
 from .profiles import SpeedProfile, constant
 
 METHODS = ("rk4", "dopri5")
+#: Bounds of the fixed-step integration: substeps per output sample, and RK4 steps in all
+#: (2e9 steps are tens of minutes: a longer run is a mistake in duration, fs or substeps).
+MAX_SUBSTEPS = 100_000
+MAX_STEPS = 2_000_000_000
+
+
+def check_steps(n_sub: int, n_t: int, fs: float) -> None:
+    """Refuse a fixed-step run that needs more than MAX_SUBSTEPS substeps per sample (the
+    contact stiffness or damping against ``fs``) or more than MAX_STEPS steps in all."""
+    if n_sub > MAX_SUBSTEPS:
+        raise ValueError(
+            f"fs={fs:.6g} Hz: a stable RK4 step needs {n_sub:.3g} substeps per sample (at most "
+            f"{MAX_SUBSTEPS}) at this contact stiffness and contact_damping; raise fs or lower "
+            "contact_damping")
+    if (n_t - 1) * n_sub > MAX_STEPS:
+        raise ValueError(
+            f"duration × fs × substeps = {(n_t - 1) * n_sub:.3g} RK4 steps: at most "
+            f"{MAX_STEPS:.3g} are allowed; shorten duration or lower fs")
 #: Contact damping of the thesis (100 N·s/mm), N·s/m. On a journal of a few kilograms it
 #: overdamps the contacts and makes the equations stiff (an explicit step must then be far
 #: shorter than the sampling interval); the default below is a modest 200 N·s/m per contact,
@@ -116,22 +135,26 @@ def simulate_bearing(
     the sample instants, and the content of sharp impacts above fs/2 folds back below it.
     Ball forces, shaft and cage angles stay point samples. Default 1 (no filter).
     """
-    if not isinstance(bearing, BallBearing):
-        raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
+    v.instance("bearing", bearing, BallBearing)
     profile = _profile(speed)
     load = v.non_negative("radial_load", radial_load, "N")
     duration = v.positive("duration", duration, "s")
     fs = v.positive("fs", fs, "Hz")
     v.choice("method", method, METHODS)
     theta = v.real("load_angle", load_angle, "rad")
-    v.non_negative("unbalance", unbalance, "kg·m")
-    v.positive("journal_mass", journal_mass, "kg")
-    v.non_negative("journal_damping", journal_damping, "N·s/m")
-    v.non_negative("journal_stiffness", journal_stiffness, "N/m")
-    v.non_negative("contact_damping", contact_damping, "N·s/m")
+    v.bounded("unbalance", unbalance, v.MAX_MASS, "kg·m")
+    unbalance_phase = v.real("unbalance_phase", unbalance_phase, "rad")
+    cage_angle = v.real("cage_angle", cage_angle, "rad")
+    v.bounded("journal_mass", journal_mass, v.MAX_MASS, "kg", kind="positive")
+    v.bounded("journal_damping", journal_damping, v.MAX_COEFFICIENT, "N·s/m")
+    v.bounded("journal_stiffness", journal_stiffness, v.MAX_COEFFICIENT, "N/m")
+    v.bounded("contact_damping", contact_damping, v.MAX_COEFFICIENT, "N·s/m")
     v.in_range("slip", slip, 0.0, 0.5, high_open=True)
-    if housing is not None and not isinstance(housing, HousingModel):
-        raise TypeError("housing must be a rotorlab.sim.HousingModel")
+    velocity0 = v.vector("initial_velocity", initial_velocity, 2, "m/s")
+    defects = v.items_of("defects", defects, Spall)
+    waviness = v.items_of("waviness", waviness, Waviness)
+    if housing is not None:
+        v.instance("housing", housing, HousingModel, "rotorlab.sim.HousingModel")
     if max_frequency is not None and fs < 2.0 * v.positive("max_frequency", max_frequency, "Hz"):
         raise ValueError(f"fs={fs:.6g} Hz is below twice max_frequency={max_frequency:.6g} Hz "
                          "(Nyquist): raise fs or lower max_frequency")
@@ -145,6 +168,8 @@ def simulate_bearing(
     fs_out = fs
     fs = fs * over
     n_t = (n_t - 1) * over + 1
+    # states, accelerations and ball forces, time last: refuse a record they would not fit in
+    v.allocation("duration", duration, n_t * (13 + bearing.n_balls))
     force = load * np.array([math.cos(theta), math.sin(theta)])
     p = pack_params(bearing, journal_mass=journal_mass, journal_damping=journal_damping,
                     journal_stiffness=journal_stiffness, contact_damping=contact_damping,
@@ -155,8 +180,7 @@ def simulate_bearing(
     if dfx.shape[0] == 0 and wav.shape[0] == 0:
         dfx = wav = None  # perfect races: the kernels compile without the profile code
     s0 = _static_start(bearing, load, theta, cage_angle, force, housing)
-    s0[2:4] = [v.real("initial_velocity[0]", initial_velocity[0], "m/s"),
-               v.real("initial_velocity[1]", initial_velocity[1], "m/s")]
+    s0[2:4] = velocity0
     if load == 0.0 and unbalance == 0.0 and bearing.clearance > 0.0:
         warnings.warn("radial_load=0 N and no unbalance: no ball touches the races, the journal "
                       "floats inside the clearance (the result is the unloaded rest state)",
@@ -170,10 +194,12 @@ def simulate_bearing(
     stats = {}
     start = time.perf_counter()
     if method == "rk4":
-        n_sub = substeps if substeps is not None else _auto_substeps(
-            bearing, load, journal_mass, contact_damping, fs, housing,
-            journal_damping, journal_stiffness)
-        n_sub = v.integer("substeps", n_sub, 1, 100_000)
+        if substeps is None:
+            n_sub = _auto_substeps(bearing, load, journal_mass, contact_damping, fs, housing,
+                                   journal_damping, journal_stiffness)
+        else:
+            n_sub = v.integer("substeps", substeps, 1, MAX_SUBSTEPS)
+        check_steps(n_sub, n_t, fs_out)
         kern.integrate_rk4(s0, t_out, n_sub, p, tp, wp, dfx, wav, states, accel, forces)
         stats = {"substeps": n_sub, "steps": (n_t - 1) * n_sub}
     else:
@@ -248,4 +274,5 @@ def _auto_substeps(bearing, load, mass, contact_damping, fs, housing, journal_da
     if housing is not None:
         rate = max(rate, math.sqrt(k / housing.mass), math.sqrt(housing.ky / housing.mass))
         damping_rate = max(damping_rate, 0.5 * bearing.n_balls * contact_damping / housing.mass)
-    return max(1, math.ceil(max(rate, damping_rate) / (0.3 * fs)))
+    need = max(rate, damping_rate) / (0.3 * fs)
+    return max(1, math.ceil(need)) if need <= MAX_SUBSTEPS else MAX_SUBSTEPS + 1

@@ -30,8 +30,8 @@ class Spall:
 
     def __post_init__(self):
         v.choice("place", self.place, SPALL_PLACES)
-        v.positive("width", self.width, "m")
-        v.non_negative("depth", self.depth, "m")
+        v.bounded("width", self.width, 1.0, "m", kind="positive")
+        v.bounded("depth", self.depth, 1e-2, "m")
         v.real("angle", self.angle, "rad")
 
 
@@ -47,9 +47,13 @@ class Waviness:
 
     def __post_init__(self):
         v.choice("place", self.place, ("outer", "inner"))
-        orders = tuple(v.integer("orders", int(n) if float(n).is_integer() else n, 1, 10_000)
+        for name in ("orders", "amplitudes") + (("phases",) if self.phases is not None else ()):
+            if not isinstance(getattr(self, name), list | tuple | np.ndarray):
+                raise TypeError(f"{name} must be a sequence, got {getattr(self, name)!r:.80}")
+        orders = tuple(v.integer("orders", int(n) if isinstance(n, float | np.floating)
+                                 and float(n).is_integer() else n, 1, 10_000)
                        for n in self.orders)
-        amps = tuple(v.non_negative("amplitudes", a, "m") for a in self.amplitudes)
+        amps = tuple(v.bounded("amplitudes", a, 1e-2, "m") for a in self.amplitudes)
         phases = tuple(v.real("phases", p, "rad") for p in (self.phases or (0.0,) * len(orders)))
         if not len(orders) == len(amps) == len(phases):
             raise ValueError("orders, amplitudes and phases must have the same length")

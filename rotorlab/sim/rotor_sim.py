@@ -22,6 +22,8 @@ from ..rotor.components import Unbalance
 from ..rotor.model import GRAVITY, Rotor
 from ..rotor.supports import BallBearingSupport, LinearBearing
 from . import _kernels as kern
+from .bearing_sim import MAX_SUBSTEPS, check_steps
+from .defects import Spall
 from .pack import HousingModel, pack_defects, pack_params
 from .profiles import SpeedProfile, constant
 
@@ -56,7 +58,13 @@ def craig_bampton(rotor: Rotor, bearing_nodes, cutoff_hz: float = 1500.0) -> Red
     """Reduce ``rotor`` (without the bearings at ``bearing_nodes``) keeping u_x, u_y at those
     nodes, the fixed-interface modes below ``cutoff_hz`` (Hz) and the static correction for
     the rotor's weight."""
+    v.instance("rotor", rotor, Rotor)
     v.positive("cutoff_hz", cutoff_hz, "Hz")
+    if not isinstance(bearing_nodes, list | tuple) or not bearing_nodes:
+        raise TypeError(f"bearing_nodes must be a non-empty list of node numbers, got "
+                        f"{bearing_nodes!r:.80}")
+    bearing_nodes = [v.integer(f"bearing_nodes[{i}]", n, 0, rotor.n_nodes - 1)
+                     for i, n in enumerate(bearing_nodes)]
     asm = rotor.assembled
     free = list(asm.free)
     M, K, C, G = asm.reduced()
@@ -195,10 +203,18 @@ def simulate_rotor(
     tilt bushing. The rotor starts at its static equilibrium. progress : a callable that
     receives the fraction done (0 … 1] about :data:`PROGRESS_STEPS` times during the run
     (for a progress bar), or None."""
-    if not isinstance(rotor, Rotor):
-        raise TypeError(f"rotor must be a Rotor, got {type(rotor).__name__}")
+    v.instance("rotor", rotor, Rotor)
     prof = profile if isinstance(profile, SpeedProfile) else constant(
         v.non_negative("profile", profile, "rad/s"))
+    contact_damping = v.bounded("contact_damping", contact_damping, v.MAX_COEFFICIENT,
+                                "N·s/m")
+    if not isinstance(unbalance, list | tuple):
+        raise TypeError(f"unbalance must be a list of (node, mass·radius, phase) tuples or "
+                        f"Unbalance, got {type(unbalance).__name__} {unbalance!r:.80}")
+    for name, value in (("housings", housings), ("defects", defects)):
+        if value is not None and not isinstance(value, dict):
+            raise TypeError(f"{name} must be a dict keyed by bearing node, got "
+                            f"{type(value).__name__} {value!r:.80}")
     if duration is None:
         if prof.times.size < 2:
             raise ValueError("duration is needed with a constant speed")
@@ -237,7 +253,12 @@ def simulate_rotor(
             raise ValueError(f"fs={fs:.6g} Hz is too low for the motor's order {motor.order:g}: "
                              f"it reaches {top:.6g} Hz ≥ fs/2 at the top speed")
     housings = dict(housings or {})
-    defects = dict(defects or {})
+    defects = {node: v.items_of(f"defects[{node}]", d, Spall)
+               for node, d in (defects or {}).items()}
+    n_samples = int(round(duration * fs)) + 1
+    if n_samples < 2:
+        raise ValueError(f"duration={duration:.6g} s at fs={fs:.6g} Hz gives fewer than 2 "
+                         "samples: raise fs or duration")
     # the ball contacts are simulated; each bearing's tilt bushing (a rotational spring the
     # contacts do not give) stays in the linear part
     linear = rotor.with_supports(
@@ -285,8 +306,11 @@ def simulate_rotor(
         pu[i, 1] = minv @ unb[i, 6 + n :]
     spalls = dfx if any(len(d) for d in per_bearing) else None  # None: compiled without
     s0 = _static_state(red, ball, bp, housings)
-    t_out = np.arange(int(round(duration * fs)) + 1) / fs
-    n_sub = substeps if substeps is not None else _substeps(red, ball, fs, contact_damping)
+    v.allocation("duration", duration, n_samples * (s0.size + 4 * len(ball)))
+    t_out = np.arange(n_samples) / fs
+    n_sub = (_substeps(red, ball, fs, contact_damping) if substeps is None
+             else v.integer("substeps", substeps, 1, MAX_SUBSTEPS))
+    check_steps(n_sub, t_out.size, fs)
     states = np.empty((t_out.size, s0.size))
     forces = np.empty((t_out.size, len(ball), 2))
     hacc = np.empty((t_out.size, len(ball), 2))
@@ -307,8 +331,9 @@ def simulate_rotor(
         if progress is not None:
             progress(b / (t_out.size - 1) if t_out.size > 1 else 1.0)
     elapsed = time.perf_counter() - start
-    if not np.all(np.isfinite(states)):
-        raise ValueError("the integration diverged: raise substeps")
+    if not (np.all(np.isfinite(states)) and np.all(np.isfinite(forces))):
+        raise ValueError(f"the integration diverged (non-finite state or bearing force) with "
+                         f"substeps={n_sub}: raise substeps")
     return RotorSimulation(red, t_out, states[:, -1].copy(), prof.speed(t_out), states,
                            np.moveaxis(forces, 0, -1).copy(), np.moveaxis(hacc, 0, -1).copy(),
                            fs, elapsed, n_sub)
@@ -358,4 +383,5 @@ def _substeps(red, ball, fs, contact_damping):
     rate = math.sqrt(max(w2.max(), 0.0))
     m_min = float(np.min(np.diag(red.M)[: 2 * len(ball)]))
     damping = 0.5 * max(s.bearing.n_balls for s in ball) * contact_damping / m_min
-    return max(1, math.ceil(max(rate, damping) / (0.3 * fs)))
+    need = max(rate, damping) / (0.3 * fs)
+    return max(1, math.ceil(need)) if need <= MAX_SUBSTEPS else MAX_SUBSTEPS + 1

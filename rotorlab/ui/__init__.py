@@ -1,21 +1,33 @@
-"""One App class per notebook; each owns its widgets and state. Display ``App().widget``."""
+"""One App class per notebook; each owns its widgets and state. Display ``App().widget``.
 
-from .defect_app import DefectSpectraApp
-from .gyroscopic_app import GyroscopicApp
-from .hertz_app import HertzContactApp
-from .jeffcott_app import JeffcottApp
-from .kinematics_app import BearingKinematicsApp
-from .load_app import LoadDistributionApp
-from .runup_app import RunupApp
-from .support_app import SupportModelsApp
+The apps are imported on first use (``from rotorlab.ui import HertzContactApp`` imports the
+Hertz app only): under Voilà every page view is a new kernel, and an app that needs no time
+simulation should not pay numba's ~70 MB and its import time for the apps that do.
+"""
 
-__all__ = [
-    "BearingKinematicsApp",
-    "DefectSpectraApp",
-    "GyroscopicApp",
-    "HertzContactApp",
-    "JeffcottApp",
-    "LoadDistributionApp",
-    "RunupApp",
-    "SupportModelsApp",
-]
+import importlib
+
+_APPS = {
+    "BearingKinematicsApp": "kinematics_app",
+    "DefectSpectraApp": "defect_app",
+    "GyroscopicApp": "gyroscopic_app",
+    "HertzContactApp": "hertz_app",
+    "JeffcottApp": "jeffcott_app",
+    "LoadDistributionApp": "load_app",
+    "RunupApp": "runup_app",
+    "SupportModelsApp": "support_app",
+}
+
+__all__ = sorted(_APPS)
+
+
+def __getattr__(name: str):
+    if name in _APPS:
+        app = getattr(importlib.import_module(f".{_APPS[name]}", __name__), name)
+        globals()[name] = app
+        return app
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_APPS))

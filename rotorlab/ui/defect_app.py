@@ -22,7 +22,6 @@ import math
 import time
 
 import ipywidgets as widgets
-import plotly.graph_objects as go
 
 from ..bearing import bearing
 from ..plotting.spectra import (
@@ -35,6 +34,7 @@ from ..sim import Spall, simulate_bearing
 from ..units import rpm
 from ._base import App
 from ._controls import _LAYOUT, _STYLE, dropdown, log_slider, slider, table_html
+from ._figure import FigureWidget
 
 BEARING = "6206"
 DEFECTS = (("outer race", "outer"), ("inner race", "inner"), ("ball", "ball"),
@@ -107,6 +107,14 @@ class DefectSpectraApp(App):
             value=(2.0, 8.0), min=0.05, max=self._band_max(20000.0), step=0.05,
             description="manual band (kHz)", readout_format=".2f", continuous_update=False,
             style=_STYLE, layout=widgets.Layout(**_LAYOUT))
+        #: the manual band the user set (kHz). A lower sampling rate cannot analyse above
+        #: 0.49·fs, so the slider then shows (and a run uses) the part below that, with a
+        #: note; the band the user set is kept and comes back when the rate allows it. A band
+        #: entirely above the limit is refused with a message: the analysis would otherwise
+        #: quietly look somewhere else than asked. (An analyser keeps its setting when the
+        #: span shrinks and says what it can show, rather than forgetting it.)
+        self.requested_band = (2.0, 8.0)
+        self._band_note = ""
         self.compare = widgets.Checkbox(value=True, description="compare with healthy",
                                         style=_STYLE, layout=widgets.Layout(**_LAYOUT))
         self.auto_run = widgets.Checkbox(value=True, description="run on release",
@@ -132,9 +140,9 @@ class DefectSpectraApp(App):
             self.result = self._compute()  # the defaults: an error here is a bug, not input
         finally:
             self._clear_busy()
-        self.time_figure = go.FigureWidget(time_signal_figure(self.result))
-        self.spectrum_figure = go.FigureWidget(amplitude_spectrum_figure(self.result))
-        self.envelope_figure = go.FigureWidget(envelope_spectrum_figure(self.result))
+        self.time_figure = FigureWidget(time_signal_figure(self.result))
+        self.spectrum_figure = FigureWidget(amplitude_spectrum_figure(self.result))
+        self.envelope_figure = FigureWidget(envelope_spectrum_figure(self.result))
         self._render_report()
 
         self._inputs = [self.defect, self.width, self.depth, self.angle, self.speed, self.load,
@@ -185,13 +193,42 @@ class DefectSpectraApp(App):
                       float(self.depth.value) * 1e-6, angle=math.radians(self.angle.value))]
 
     def _band(self, fs: float):
+        """The manual band (Hz) a run analyses: the requested one, cut at 0.49·fs when the
+        sampling rate is too low for its top (with a note), refused when nothing is left."""
+        self._band_note = ""
         if self.band_mode.value == "auto":
             return None
-        lo, hi = (float(v) * 1e3 for v in self.band.value)
-        if not 0.0 < lo < hi < fs / 2.0:
+        lo, hi = (float(v) * 1e3 for v in self.requested_band)
+        if not 0.0 < lo < hi:
             raise ValueError(f"manual band {lo:.0f}–{hi:.0f} Hz: it needs 0 < f_lo < f_hi < "
                              f"fs/2 = {fs / 2:.0f} Hz")
+        top = self._band_max(fs) * 1e3
+        if lo >= top:
+            raise ValueError(f"manual band {lo:.0f}–{hi:.0f} Hz lies above what a sampling "
+                             f"rate of {fs:.0f} Hz can analyse (up to {top:.0f} Hz): lower the "
+                             "band or raise the sampling rate")
+        if hi > top:
+            self._band_note = (f" Manual band {lo / 1e3:.2f}–{hi / 1e3:.2f} kHz analysed up "
+                               f"to {top / 1e3:.2f} kHz, the limit at {fs / 1e3:g} kHz "
+                               "sampling; it returns in full at a higher rate.")
+            hi = top
         return lo, hi
+
+    def _fit_band(self, fs: float) -> None:
+        """The band slider's range for ``fs`` (Hz), showing the requested band as far as it
+        fits; no run."""
+        top = self._band_max(fs)
+        lo, hi = self.requested_band
+        self._loading, was = True, self._loading
+        try:
+            if top > self.band.max:
+                self.band.max = top
+                self.band.value = (min(lo, top), min(hi, top))
+            else:
+                self.band.value = (min(lo, top), min(hi, top))
+                self.band.max = top
+        finally:
+            self._loading = was
 
     def _label(self) -> str:
         op = (f"{self.speed.value:.0f} rpm, {self.load.value:.0f} N, clearance "
@@ -314,11 +351,9 @@ class DefectSpectraApp(App):
 
     def _on_input(self, change):
         if change["owner"] is self.fs:
-            self._loading, was = True, self._loading
-            try:
-                self.band.max = self._band_max(float(self.fs.value))
-            finally:
-                self._loading = was
+            self._fit_band(float(self.fs.value))
+        elif change["owner"] is self.band and not self._loading:
+            self.requested_band = tuple(float(v) for v in self.band.value)
         self._sync_enabled()
         if self._loading:
             return
@@ -333,7 +368,7 @@ class DefectSpectraApp(App):
         self._loading = True
         try:
             self.fs.value = p["fs"]
-            self.band.max = self._band_max(p["fs"])
+            self._fit_band(p["fs"])
             self.defect.value = p["defect"]
             self.width.value = p["width"]
             self.depth.value = p["depth"]
@@ -361,7 +396,8 @@ class DefectSpectraApp(App):
         parts.append(f"spectra {t.get('analysis', 0.0):.2f} s")
         if "figures" in t:
             parts.append(f"figures {t['figures']:.2f} s")
-        return f"{self.result.label}. Computed in " + ", ".join(parts) + "."
+        return (f"{self.result.label}. Computed in " + ", ".join(parts) + "."
+                + self._band_note)
 
     def _render_report(self):
         r = self.result

@@ -10,7 +10,6 @@ import time
 
 import ipywidgets as widgets
 import numpy as np
-import plotly.graph_objects as go
 
 from .._blas import single_threaded_blas
 from ..examples import BENCH_STEEL
@@ -21,6 +20,7 @@ from ..rotor import Disc, Joint, LinearBearing, OverhungDisc, Rotor, ShaftSectio
 from ..units import rpm, to_rpm
 from ._base import App
 from ._controls import int_slider, log_slider, slider, table_html
+from ._figure import FigureWidget
 
 #: shaft of :func:`rotorlab.examples.overhung_rotor`: Ø30 mm, bearings at 50 and 350 mm
 SHAFT_DIAMETER = 0.03
@@ -136,10 +136,10 @@ class GyroscopicApp(App):
         with single_threaded_blas():
             self._compute_rotor()
             self._compute_mode()
-        self.campbell_figure = go.FigureWidget(self._campbell_fig())
-        self.mode_figure = go.FigureWidget(mode_shape_figure(self.modal_result,
+        self.campbell_figure = FigureWidget(self._campbell_fig())
+        self.mode_figure = FigureWidget(mode_shape_figure(self.modal_result,
                                                              self._mode_index()))
-        self.mode_2d_figure = go.FigureWidget(mode_shape_2d_figure(self.modal_result,
+        self.mode_2d_figure = FigureWidget(mode_shape_2d_figure(self.modal_result,
                                                                    self._mode_index()))
         self._render_text()
 

@@ -6,7 +6,6 @@ import math
 from dataclasses import replace
 
 import ipywidgets as widgets
-import plotly.graph_objects as go
 
 from ..bearing import BallBearing, bearing, catalogue, hertz_contact, series_stiffness
 from ..materials import Material
@@ -14,6 +13,7 @@ from ..plotting import hertz_figure
 from ..units import N_PER_M15_TO_N_PER_MM15
 from ._base import App
 from ._controls import dropdown, int_slider, log_slider, slider, table_html
+from ._figure import FigureWidget
 
 _CUSTOM = "custom (edited)"
 
@@ -53,7 +53,7 @@ class HertzContactApp(App):
         self.table = widgets.HTML()
         self.bearing: BallBearing = start
         inner, outer = self._contacts(start)
-        self.figure = go.FigureWidget(hertz_figure(inner, outer, load))
+        self.figure = FigureWidget(hertz_figure(inner, outer, load))
         self._render_table(inner, outer, load)
 
         self._geometry_controls = [self.n_balls, self.ball_diameter, self.pitch_diameter,
@@ -138,7 +138,11 @@ class HertzContactApp(App):
         b = self._bearing_from_controls()  # raises with a clear message if it cannot exist
         if self._same_geometry(b):
             # the browser echoes slider values rounded to their step on first render: that
-            # is no edit, and must not turn the catalogue bearing into "custom"
+            # is no edit, and must not turn the catalogue bearing into "custom". But a
+            # control back on its last valid value after an impossible one (26 balls, then
+            # 9 again) ends that error: the bearing shown is valid again
+            if self.last_error is not None:
+                self._redraw()
             return
         self._loading = True
         try:

@@ -7,7 +7,6 @@ import math
 
 import ipywidgets as widgets
 import numpy as np
-import plotly.graph_objects as go
 
 from ..plotting.jeffcott import (
     jeffcott_response_figure,
@@ -20,6 +19,7 @@ from ..rotor.jeffcott import JeffcottRotor, shaft_stiffness_at, support_stiffnes
 from ..units import rad_s_to_hz, rpm, to_rpm
 from ._base import App
 from ._controls import _LAYOUT, _STYLE, log_slider, slider, table_html
+from ._figure import FigureWidget
 
 _N_SPEEDS = 600
 _FRAMES = 72  # animation frames per revolution of the shaft (5° each)
@@ -65,9 +65,9 @@ class JeffcottApp(App):
 
         self.rotor = self._rotor_from_controls()
         self.speeds = self._speeds(self.rotor)
-        self.response = go.FigureWidget(jeffcott_response_figure(
+        self.response = FigureWidget(jeffcott_response_figure(
             self.rotor, self.speeds, orbit_speed=rpm(self.orbit_rpm.value)))
-        self.orbit = go.FigureWidget(orbit_figure(self.rotor, rpm(self.orbit_rpm.value)))
+        self.orbit = FigureWidget(orbit_figure(self.rotor, rpm(self.orbit_rpm.value)))
         self.orbit.layout.width = 520
         self._render_table()
         self._render_frame_info()

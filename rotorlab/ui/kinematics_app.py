@@ -6,7 +6,6 @@ import math
 from dataclasses import replace
 
 import ipywidgets as widgets
-import plotly.graph_objects as go
 
 from ..bearing import bearing, catalogue
 from ..bearing.kinematics import bearing_frequencies, defect_lines, kinematic_state
@@ -14,6 +13,7 @@ from ..plotting import bearing_schematic, defect_lines_figure
 from ..units import rpm
 from ._base import App
 from ._controls import dropdown, int_slider, slider, table_html
+from ._figure import FigureWidget
 
 _DEFECTS = [("outer race", "outer"), ("inner race", "inner"), ("ball", "ball"),
             ("none (cage lines)", "cage")]
@@ -47,9 +47,9 @@ class BearingKinematicsApp(App):
         self.table = widgets.HTML()
 
         self.freqs = self._frequencies()
-        self.schematic = go.FigureWidget(
+        self.schematic = FigureWidget(
             bearing_schematic(b, kinematic_state(self.freqs, 0.0), defect=self.defect.value))
-        self.lines_figure = go.FigureWidget(defect_lines_figure(self.freqs, self._lines()))
+        self.lines_figure = FigureWidget(defect_lines_figure(self.freqs, self._lines()))
         self._render_table()
 
         for control in (self.inner_rpm, self.outer_rpm, self.contact_angle, self.defect,

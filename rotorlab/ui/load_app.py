@@ -4,17 +4,20 @@ ring position vary as the balls roll through one pitch (the varying-compliance v
 
 from __future__ import annotations
 
-import asyncio
 import math
 from collections import OrderedDict
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import ipywidgets as widgets
 import numpy as np
-import plotly.graph_objects as go
 
 from ..bearing import BallBearing, bearing, catalogue, load_distribution
-from ..bearing.stiffness import BearingStiffness, bearing_stiffness
+from ..bearing.stiffness import (
+    BearingStiffness,
+    ClearanceSweep,
+    bearing_stiffness,
+    clearance_sweep,
+)
 from ..plotting.load import (
     load_distribution_figure,
     load_zone_half_angle,
@@ -23,76 +26,63 @@ from ..plotting.load import (
 )
 from ._base import App
 from ._controls import dropdown, slider, table_html
+from ._figure import FigureWidget
 
 #: clearance range of the slider and of the varying-compliance curve, µm (diametral)
 CLEARANCE_RANGE_UM = (-20.0, 80.0)
 #: spacing of the varying-compliance curve, µm
 CLEARANCE_STEP_UM = 2.5
 #: cage positions sampled over half a ball pitch for each point of the curve (see
-#: :func:`compliance_sweep`)
+#: :func:`rotorlab.bearing.clearance_sweep`)
 N_OFFSETS = 3
 #: cage angles over one pitch for the stiffness-vs-cage-angle curve
 N_STIFFNESS_ANGLES = 20
-#: a load change recomputes the curve this long after the last change (s), when an event loop
-#: runs (Jupyter, Voilà); meanwhile the other plots follow every step
-SWEEP_DELAY = 0.4
 _CACHE_SIZE = 48
 _LOAD_ANGLE = -0.5 * math.pi  # the reference load direction of the sweep (any gives the same)
-
-
-@dataclass(frozen=True)
-class ClearanceSweep:
-    """Varying compliance against clearance for one bearing and load.
-
-    clearances (n,) m (diametral; negative = preload); peak_to_peak (n,) m of the inner
-    ring's motion along the load over one ball pitch; n_loaded (n, 2) the fewest and most
-    balls carrying load over the pitch."""
-
-    radial_load: float
-    axial_load: float
-    clearances: np.ndarray
-    peak_to_peak: np.ndarray
-    n_loaded: np.ndarray
 
 
 def peak_to_peak_at(b: BallBearing, radial_load: float, axial_load: float = 0.0, *,
                     n_offsets: int = N_OFFSETS) -> tuple[float, int, int]:
     """Peak-to-peak (m) of the inner ring's quasi-static motion along a constant load as the
-    balls roll, and the fewest and most loaded balls over a pitch.
-
-    The ball set is mirror-symmetric about the load line when a ball sits under the load and
-    again half a pitch later (two balls straddling it), so the motion along the load is an even,
-    pitch-periodic function of the cage offset: ``n_offsets`` positions from 0 to half a pitch
-    cover it. Its extremes sit at those two symmetric positions except close to the clearances
-    where they swap, where this underestimates the full-pitch
-    :func:`rotorlab.varying_compliance` by a few nm (about 1 % of the curve's scale with the
-    default 3)."""
-    pitch = 2.0 * math.pi / b.n_balls
-    along = []
-    counts = []
-    for offset in np.linspace(0.0, 0.5 * pitch, n_offsets):
-        ld = load_distribution(b, radial_load, axial_load=axial_load, load_angle=_LOAD_ANGLE,
-                               cage_angle=_LOAD_ANGLE + offset)
-        along.append(-ld.displacement[1])
-        counts.append(ld.n_loaded)
-    return float(max(along) - min(along)), min(counts), max(counts)
+    balls roll, and the fewest and most loaded balls over a pitch: one point of
+    :func:`rotorlab.bearing.clearance_sweep` (``n_offsets`` cage positions over half a pitch;
+    a few nm below the full-pitch :func:`rotorlab.varying_compliance` near the clearances
+    where its extremes swap, about 1 % of the curve's scale with the default 3)."""
+    s = clearance_sweep(b, radial_load, [b.clearance], axial_load=axial_load,
+                        load_angle=_LOAD_ANGLE, n_offsets=n_offsets)
+    return float(s.peak_to_peak[0]), int(s.n_loaded[0, 0]), int(s.n_loaded[0, 1])
 
 
 def compliance_sweep(b: BallBearing, radial_load: float, axial_load: float = 0.0,
                      clearances=None, *, n_offsets: int = N_OFFSETS) -> ClearanceSweep:
-    """:func:`peak_to_peak_at` for ``b`` with each of ``clearances`` (m; default the app's
-    range). This is the costly part of the app (``len(clearances) × n_offsets`` equilibria)."""
+    """:func:`rotorlab.bearing.clearance_sweep` of ``b`` over ``clearances`` (m; default the
+    app's range): the varying-compliance curve. The app calls it through this name once per
+    bearing and load (the tests count the calls)."""
     if clearances is None:
         lo, hi = CLEARANCE_RANGE_UM
         clearances = np.arange(lo, hi + 0.5 * CLEARANCE_STEP_UM, CLEARANCE_STEP_UM) * 1e-6
-    clearances = np.asarray(clearances, dtype=float)
-    ptp = np.empty(clearances.shape)
-    counts = np.empty(clearances.shape + (2,), dtype=int)
-    for i, c in enumerate(clearances):
-        p, n_min, n_max = peak_to_peak_at(replace(b, clearance=float(c)), radial_load,
-                                          axial_load, n_offsets=n_offsets)
-        ptp[i], counts[i] = p, (n_min, n_max)
-    return ClearanceSweep(float(radial_load), float(axial_load), clearances, ptp, counts)
+    return clearance_sweep(b, radial_load, clearances, axial_load=axial_load,
+                           load_angle=_LOAD_ANGLE, n_offsets=n_offsets)
+
+
+def pitch_stiffness(b: BallBearing, radial_load: float, axial_load: float = 0.0, *,
+                    n_angles: int = N_STIFFNESS_ANGLES) -> BearingStiffness:
+    """:func:`rotorlab.bearing_stiffness` of ``b`` under the load along the reference
+    direction, at its ``n_angles`` cage angles over a pitch, with the equilibria solved
+    together (:func:`rotorlab.bearing.clearance_sweep` at ``b``'s clearance): the same
+    numbers for the cost of about one."""
+    pitch = 2.0 * math.pi / b.n_balls
+    angles = pitch * np.arange(n_angles) / n_angles
+    s = clearance_sweep(b, radial_load, [b.clearance], axial_load=axial_load,
+                        load_angle=_LOAD_ANGLE, cage_offsets=angles - _LOAD_ANGLE)
+    if not s.loaded.any():  # no stiffness: the library says why
+        return bearing_stiffness(b, radial_load, axial_load=axial_load, load_angle=_LOAD_ANGLE,
+                                 n_angles=n_angles)
+    mats = s.stiffness[0]
+    load = np.array([radial_load * math.cos(_LOAD_ANGLE), radial_load * math.sin(_LOAD_ANGLE),
+                     axial_load])
+    return BearingStiffness(b, load, False, mats[0, :2, :2].copy(), mats[0], None, angles,
+                            mats[:, :2, :2], s.displacements[0])
 
 
 def rotated_stiffness(bs: BearingStiffness, angle: float) -> BearingStiffness:
@@ -120,13 +110,6 @@ def _clean(k):
     k = np.array(k, dtype=float)
     k[np.abs(k) < 1e-9 * np.abs(k).max()] = 0.0
     return k
-
-
-def _running_loop():
-    try:
-        return asyncio.get_running_loop()
-    except RuntimeError:
-        return None
 
 
 class _LRU(OrderedDict):
@@ -181,8 +164,6 @@ class LoadDistributionApp(App):
         super().__init__()
         self.base = bearing(name)
         self._loading = False
-        self._pending = None  # the scheduled (deferred) sweep, if any ...
-        self._pending_key = None  # ... and what it is for
         self._sweeps: _LRU = _LRU()
         self._stiffness: _LRU = _LRU()
         self._ptp: _LRU = _LRU()
@@ -199,12 +180,14 @@ class LoadDistributionApp(App):
             s.description_allow_html = True
         self.table = widgets.HTML()
         self.sweep_info = widgets.HTML()
+        #: why the varying-compliance curve zig-zags, beside it
+        self.explanation = widgets.HTML(_EXPLANATION, layout=widgets.Layout(width="26em"))
 
         state = self._compute()
-        self.load_figure = go.FigureWidget(load_distribution_figure(state["ld"]))
-        self.stiffness_figure = go.FigureWidget(stiffness_figure(state["bs"], state["ld"]))
+        self.load_figure = FigureWidget(load_distribution_figure(state["ld"]))
+        self.stiffness_figure = FigureWidget(stiffness_figure(state["bs"], state["ld"]))
         sweep = state["sweep"]
-        self.compliance_figure = go.FigureWidget(varying_compliance_figure(
+        self.compliance_figure = FigureWidget(varying_compliance_figure(
             sweep.clearances, sweep.peak_to_peak, labels=[self.base.name or "bearing"],
             n_loaded=sweep.n_loaded, current=(state["b"].clearance, state["ptp"][0])))
         self.compliance_figure.layout.width = 720
@@ -235,8 +218,7 @@ class LoadDistributionApp(App):
                          "along the load over one pitch; the diamond is the current "
                          "clearance)"),
             self.sweep_info,
-            widgets.HBox([self.compliance_figure,
-                          widgets.HTML(_EXPLANATION, layout=widgets.Layout(width="26em"))]),
+            widgets.HBox([self.compliance_figure, self.explanation]),
         ])
 
     # --- model from the controls -------------------------------------------------------------
@@ -245,55 +227,25 @@ class LoadDistributionApp(App):
         return (b, float(self.radial.value), float(self.axial.value),
                 math.radians(self.load_angle.value), math.radians(self.cage_angle.value))
 
-    def _compute(self, *, defer: bool = False) -> dict:
+    def _compute(self) -> dict:
         """Everything the plots need; raises (ValueError) before anything is drawn."""
         b, fr, fa, theta, psi_c = self._inputs()
         ld = load_distribution(b, fr, axial_load=fa, load_angle=theta, cage_angle=psi_c)
         # the stiffness over a pitch for the load along the reference direction, turned to
         # the chosen one: a change of load direction needs no new equilibria
-        bs_ref = self._stiffness.get_or(
-            (b, fr, fa),
-            lambda: bearing_stiffness(b, fr, axial_load=fa, load_angle=_LOAD_ANGLE,
-                                      n_angles=N_STIFFNESS_ANGLES))
+        bs_ref = self._stiffness.get_or((b, fr, fa), lambda: pitch_stiffness(b, fr, fa))
         bs = rotated_stiffness(bs_ref, theta - _LOAD_ANGLE)
         ptp = self._ptp.get_or((b, fr, fa), lambda: peak_to_peak_at(b, fr, fa))
+        # the curve depends on the bearing and the load, not on the clearance chosen, the
+        # load direction or the cage angle; its equilibria are solved together (about 20 ms,
+        # so it follows a load drag at once)
         key = self._sweep_key(b, fr, fa)
-        sweep = self._sweeps.get(key)
-        if sweep is not None:
-            self._sweeps.move_to_end(key)
-            self._cancel_pending()
-        elif (defer or key == self._pending_key) and getattr(self, "state", None) is not None:
-            sweep = self.state["sweep"]  # keep the old curve until the new one is ready
-            if defer:  # (re)start the wait; other steps leave a pending sweep alone
-                self._schedule_sweep(key)
-        else:
-            self._cancel_pending()
-            sweep = self._sweeps.get_or(key, lambda: compliance_sweep(b, fr, fa))
-        return dict(b=b, ld=ld, bs=bs, ptp=ptp, sweep=sweep, key=key,
-                    pending=self._pending is not None)
+        sweep = self._sweeps.get_or(key, lambda: compliance_sweep(b, fr, fa))
+        return dict(b=b, ld=ld, bs=bs, ptp=ptp, sweep=sweep, key=key)
 
     @staticmethod
     def _sweep_key(b: BallBearing, fr: float, fa: float):
         return (replace(b, clearance=0.0), fr, fa)
-
-    # --- the deferred curve --------------------------------------------------------------------
-    def _cancel_pending(self):
-        if self._pending is not None:
-            self._pending.cancel()
-        self._pending = self._pending_key = None
-
-    def _schedule_sweep(self, key):
-        self._cancel_pending()
-        self._pending = _running_loop().call_later(SWEEP_DELAY, self._guarded,
-                                                   self._finish_sweep, key)
-        self._pending_key = key
-
-    def _finish_sweep(self, key):
-        self._pending = self._pending_key = None
-        base, fr, fa = key
-        self._sweeps.get_or(key, lambda: compliance_sweep(base, fr, fa))
-        if self._sweep_key(*self._inputs()[:3]) == key:
-            self._redraw()
 
     # --- callbacks -----------------------------------------------------------------------------
     def _on_choice(self, change):
@@ -313,13 +265,10 @@ class LoadDistributionApp(App):
     def _on_change(self, change):
         if self._loading:
             return
-        # a load step would recompute the varying-compliance curve (the costly part): when an
-        # event loop runs, do it once the load has stopped changing
-        defer = change["owner"] in (self.radial, self.axial) and _running_loop() is not None
-        self._guarded(self._redraw, defer=defer)
+        self._guarded(self._redraw)
 
-    def _redraw(self, *, defer: bool = False):
-        state = self._compute(defer=defer)
+    def _redraw(self):
+        state = self._compute()
         ld, sweep = state["ld"], state["sweep"]
         with self.load_figure.batch_update():
             load_distribution_figure(ld, fig=self.load_figure)
@@ -374,6 +323,4 @@ class LoadDistributionApp(App):
         sweep = state["sweep"]
         note = (f"curve for F<sub>r</sub> = {sweep.radial_load:.0f} N, F<sub>a</sub> = "
                 f"{sweep.axial_load:.0f} N")
-        if state["pending"]:
-            note += (" — <i>updating for the new load…</i>")
         self.sweep_info.value = f"<small>{note}</small>"

@@ -27,7 +27,6 @@ import time
 
 import ipywidgets as widgets
 import numpy as np
-import plotly.graph_objects as go
 
 from ..bearing import bearing
 from ..examples import (
@@ -49,6 +48,7 @@ from ..sim import Spall, runup, simulate_rotor
 from ..units import rpm
 from ._base import App
 from ._controls import _LAYOUT, _STYLE, dropdown, slider
+from ._figure import FigureWidget
 
 FS = 5000.0  # Hz: the simulation's sampling rate (0–400 Hz analysed; orders ≤ 20 at 1200 rpm)
 UNBALANCES = (("30 g", 0.030), ("66 g", 0.066))  # thesis §6.3.1.1
@@ -132,10 +132,10 @@ class RunupApp(App):
             self.result = self._analyse()
         finally:
             self._finish()
-        self.campbell_figure = go.FigureWidget(stft_campbell_figure(self.result))
-        self.order_map_figure = go.FigureWidget(order_map_figure(self.result))
-        self.cut_figure = go.FigureWidget(order_cut_figure(self.result))
-        self.spectra_figure = go.FigureWidget(runup_spectra_figure(self.result))
+        self.campbell_figure = FigureWidget(stft_campbell_figure(self.result))
+        self.order_map_figure = FigureWidget(order_map_figure(self.result))
+        self.cut_figure = FigureWidget(order_cut_figure(self.result))
+        self.spectra_figure = FigureWidget(runup_spectra_figure(self.result))
         self.progress.value = self.progress.max
         self.progress.bar_style = "success"
 

@@ -13,7 +13,6 @@ import warnings
 
 import ipywidgets as widgets
 import numpy as np
-import plotly.graph_objects as go
 
 from .. import examples
 from .._blas import single_threaded_blas
@@ -33,6 +32,7 @@ from ..plotting.rotor import campbell_figure, mode_shape_figure
 from ..units import rpm
 from ._base import App
 from ._controls import dropdown, log_slider, table_html
+from ._figure import FigureWidget
 
 #: Campbell grid: 0–1500 rpm (the thesis ran up to 1200 rpm) in 31 speeds, the 4 lowest
 #: lateral modes (the two bending pairs; the next modes of the joint models lie above 1.9 kHz
@@ -179,9 +179,9 @@ class SupportModelsApp(App):
 
         with single_threaded_blas():
             self._compute()
-        self.table_figure = go.FigureWidget(self._table_fig())
-        self.campbell_figure = go.FigureWidget(self._campbell_fig())
-        self.mode_figure = go.FigureWidget(mode_shape_figure(self.state.modal, self._mode_index()))
+        self.table_figure = FigureWidget(self._table_fig())
+        self.campbell_figure = FigureWidget(self._campbell_fig())
+        self.mode_figure = FigureWidget(mode_shape_figure(self.state.modal, self._mode_index()))
         self._render_text()
         self._sync_enabled()
 

@@ -1,0 +1,174 @@
+"""The Voilà server behind ``rotorlab serve`` (``python -m rotorlab._server``): Voilà with
+gzip on, and warm kernels.
+
+Gzip: Voilà's tornado application is built without ``compress_response``, and its
+``tornado_settings`` are applied after the application exists, too late for tornado to add
+the gzip transform: :class:`RotorlabVoila` puts it into the settings the application is
+built from. plotly's widget JavaScript then crosses the wire in ~1.5 MB instead of 5 MB.
+
+Warm kernels: a page view gets a kernel that is already running,
+with rotorlab, numpy, scipy, plotly and ipywidgets imported and the closed-form apps built
+once, instead of starting Python and importing all of it while the student waits.
+
+Voilà's own preheating executes every notebook of the folder in its own kernel at start-up:
+nine kernels (2.75 GB) and both cores busy for a minute, so that the first pages opened
+waited longest. Here a small pool of ``warm_kernels`` generic kernels (2 by default) serves
+any app: the notebook itself still runs when the page is requested (a few hundred
+milliseconds for the closed-form apps once the imports are done), and one kernel at a time is
+warmed to refill the pool, so that a class opening pages at once is not slowed further by
+refills competing for the CPU.
+
+Voilà imports :class:`WarmKernelManager` by name (``--VoilaConfiguration.
+multi_kernel_manager_class``); jupyter_server and voila are imported only here, in the
+server process, never by the package.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import os
+
+from jupyter_server._tz import utcnow
+from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+from traitlets import Integer, Unicode
+from voila.app import Voila
+
+#: Run in every warm kernel before it joins the pool. Building the closed-form apps once
+#: imports their modules and plotly's validators for every trace type they draw (plotly
+#: imports those lazily, ~0.5 s at the first figure); closing all widgets afterwards keeps
+#: them out of the page that will use the kernel. The time-simulation apps are imported
+#: but not built: numba adds ~120 MB per kernel, and those apps show their controls first
+#: and simulate after the page is up.
+WARM_UP_CODE = """\
+def _rotorlab_warm_up():
+    import ipywidgets
+
+    from rotorlab import ui
+
+    for name in ("HertzContactApp", "BearingKinematicsApp", "JeffcottApp",
+                 "LoadDistributionApp", "GyroscopicApp", "SupportModelsApp"):
+        getattr(ui, name)()
+    ipywidgets.Widget.close_all()
+
+
+_rotorlab_warm_up()
+del _rotorlab_warm_up
+"""
+
+WARM_UP_TIMEOUT_S = 300.0
+
+
+class WarmKernelManager(AsyncMappingKernelManager):
+    """A mapping kernel manager that keeps ``warm_kernels`` warmed kernels ready and hands
+    one out for each new page, refilling the pool one kernel at a time.
+
+    Culling counts waiting in the pool as activity: a warm kernel has no connection until a
+    page's scripts have loaded, and a cull pass in those seconds would shut it down ("Kernel
+    does not exist"); touching pooled kernels on every pass leaves a handed-out kernel at
+    least cull_idle_timeout − cull_interval seconds to get its connection.
+    """
+
+    warm_kernels = Integer(2, config=True, help="warmed kernels kept ready for new pages")
+    warm_up_code = Unicode(WARM_UP_CODE, config=True, help="code run in each warm kernel")
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self._ready: list[str] = []  # warmed kernel ids, oldest first
+        self._handed_out: set[str] = set()
+        self._filling: asyncio.Task | None = None
+        self._fill_soon()
+
+    # ------------------------------------------------------------------ pool
+
+    def _fill_soon(self) -> None:
+        if self.warm_kernels < 1 or (self._filling is not None and not self._filling.done()):
+            return
+        try:
+            loop = asyncio.get_event_loop()
+        except RuntimeError:
+            loop = asyncio.new_event_loop()
+            asyncio.set_event_loop(loop)
+        self._filling = loop.create_task(self._fill())
+
+    async def _fill(self) -> None:
+        while len(self._ready) < self.warm_kernels:
+            try:
+                kernel_id = await self._start_warm_kernel()
+            except Exception:  # noqa: BLE001 - a failed warm-up must not stop the server
+                self.log.exception("rotorlab: a warm kernel failed to start")
+                return
+            self._ready.append(kernel_id)
+            self.log.info("rotorlab: %d of %d warm kernel(s) ready", len(self._ready),
+                          self.warm_kernels)
+
+    async def _start_warm_kernel(self) -> str:
+        kernel_id = await super().start_kernel(path="", env=dict(os.environ))
+        kernel = self.get_kernel(kernel_id)
+        client = kernel.client()
+        client.start_channels()
+        try:
+            await client.wait_for_ready(timeout=WARM_UP_TIMEOUT_S)
+            reply = await client.execute_interactive(
+                self.warm_up_code, store_history=False, timeout=WARM_UP_TIMEOUT_S,
+                output_hook=lambda msg: None,
+            )
+            if reply["content"].get("status") != "ok":
+                self.log.warning("rotorlab: warm-up of kernel %s: %s", kernel_id,
+                                 reply["content"].get("evalue"))
+        finally:
+            client.stop_channels()
+        kernel.last_activity = utcnow()
+        return kernel_id
+
+    def _take_warm_kernel(self, kernel_name, path) -> str | None:
+        if kernel_name not in (None, self.default_kernel_name) or path not in (None, ""):
+            return None
+        while self._ready:
+            kernel_id = self._ready.pop(0)
+            if kernel_id in self._kernels:
+                self._handed_out.add(kernel_id)
+                return kernel_id
+        return None
+
+    # ------------------------------------------------------------------ overrides
+
+    async def start_kernel(self, *, kernel_id=None, path=None, **kwargs):
+        """A warm kernel when one is ready (its environment is the server's, Voilà's
+        per-request variables aside), else a new one; either way the pool is refilled."""
+        warm = None
+        if kernel_id is None:
+            warm = self._take_warm_kernel(kwargs.get("kernel_name"), path)
+        if warm is not None:
+            self.get_kernel(warm).last_activity = utcnow()
+            self.log.info("rotorlab: page served by warm kernel %s", warm)
+        else:
+            warm = await super().start_kernel(kernel_id=kernel_id, path=path, **kwargs)
+        self._fill_soon()
+        return warm
+
+    async def shutdown_kernel(self, kernel_id, *args, **kwargs):
+        if kernel_id in self._ready:
+            self._ready.remove(kernel_id)
+        self._handed_out.discard(kernel_id)
+        return await super().shutdown_kernel(kernel_id, *args, **kwargs)
+
+    async def cull_kernels(self):
+        now = utcnow()
+        for kernel_id in self._ready:
+            kernel = self._kernels.get(kernel_id)
+            if kernel is not None:
+                kernel.last_activity = now
+        await super().cull_kernels()
+
+
+class RotorlabVoila(Voila):
+    """Voilà whose tornado application compresses its responses (see the module doc)."""
+
+    def init_settings(self):
+        settings = super().init_settings()
+        settings["compress_response"] = True
+        return settings
+
+
+if __name__ == "__main__":
+    RotorlabVoila.launch_instance()
