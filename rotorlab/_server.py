@@ -26,10 +26,15 @@ server process, never by the package.
 from __future__ import annotations
 
 import asyncio
+import html
+import json
 import os
+from pathlib import Path
 
+import tornado.web
 from jupyter_server._tz import utcnow
 from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+from jupyter_server.utils import url_path_join
 from traitlets import Integer, Unicode
 from voila.app import Voila
 
@@ -161,13 +166,77 @@ class WarmKernelManager(AsyncMappingKernelManager):
         await super().cull_kernels()
 
 
+GALLERY_NOTEBOOK = "index.ipynb"
+GALLERY_URL = "voila/gallery"
+
+_GALLERY_PAGE = """<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>{title}</title>
+<base href="{render_url}">
+<style>
+  body {{ font-family: system-ui, -apple-system, "Segoe UI", sans-serif; color: #222;
+         background: #f4f5f7; margin: 0; line-height: 1.5; }}
+  main {{ max-width: 60em; margin: 2em auto; background: #fff; padding: 2em 3em;
+         border-radius: 6px; box-shadow: 0 1px 4px rgba(0,0,0,.15); }}
+  a {{ color: #1f5fa8; }}
+  li {{ margin: .45em 0; }}
+  code {{ background: #f0f0f0; padding: 0 .2em; border-radius: 3px; }}
+</style>
+</head>
+<body><main>
+{body}
+</main></body>
+</html>
+"""
+
+
+class GalleryHandler(tornado.web.RequestHandler):
+    """The app gallery as a plain page: the markdown of the folder's ``index.ipynb``.
+
+    Rendered by Voilà the gallery would take a kernel (a warm one, leaving the next app a
+    cold start) and load the widget manager's JavaScript for a page that has no widget; as
+    HTML it is ~5 kB and shows at once, also while the warm kernels are still starting.
+    Its links are relative to ``voila/render/`` (the page's ``<base>``), as in the notebook.
+    """
+
+    def initialize(self, notebook: Path, render_url: str):
+        self.notebook = notebook
+        self.render_url = render_url
+
+    def get(self):
+        from nbconvert.filters.markdown_mistune import markdown2html_mistune
+
+        try:
+            nb = json.loads(self.notebook.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            raise tornado.web.HTTPError(404) from None
+        cells = [c for c in nb.get("cells", []) if c.get("cell_type") == "markdown"]
+        body = "\n".join(markdown2html_mistune("".join(c.get("source", ""))) for c in cells)
+        title = nb.get("metadata", {}).get("title", "rotorlab apps")
+        self.set_header("Content-Type", "text/html; charset=UTF-8")
+        self.write(_GALLERY_PAGE.format(title=html.escape(title), body=body,
+                                        render_url=html.escape(self.render_url)))
+
+
 class RotorlabVoila(Voila):
-    """Voilà whose tornado application compresses its responses (see the module doc)."""
+    """Voilà whose tornado application compresses its responses and serves the static
+    gallery (see the module doc and :class:`GalleryHandler`)."""
 
     def init_settings(self):
         settings = super().init_settings()
         settings["compress_response"] = True
         return settings
+
+    def init_handlers(self):
+        handlers = super().init_handlers()
+        notebook = Path(self.root_dir) / GALLERY_NOTEBOOK
+        render_url = url_path_join(self.server_url, "voila/render/")
+        gallery = (url_path_join(self.server_url, GALLERY_URL), GalleryHandler,
+                   {"notebook": notebook, "render_url": render_url})
+        return [gallery, *handlers]
 
 
 if __name__ == "__main__":

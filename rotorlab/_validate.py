@@ -42,13 +42,20 @@ def non_negative(name: str, value, unit: str = "") -> float:
     return value
 
 
+#: Smallest positive model parameter, relative to the largest of its kind.
+POSITIVE_SPAN = 1e-30
+
+
 def bounded(name: str, value, high: float, unit: str = "", *, kind: str = "non_negative",
             why: str = "") -> float:
     """A finite scalar checked as ``kind`` ("real", "positive" or "non_negative", with those
     functions' messages) and at most ``high`` in magnitude: the physical range of model
-    parameters, which keeps the assembled matrices far from overflow."""
+    parameters, which keeps the assembled matrices far from overflow. A "positive" one must
+    also be at least ``high`` × POSITIVE_SPAN (a subnormal 5e-324 kg is not a mass)."""
     value = {"real": real, "positive": positive, "non_negative": non_negative}[kind](
         name, value, unit)
+    if kind == "positive" and value < high * POSITIVE_SPAN:
+        return in_range(name, value, high * POSITIVE_SPAN, high, unit)
     if abs(value) > high:
         raise ValueError(f"{name}={_fmt(value)} {unit}".rstrip()
                          + f": its magnitude must be at most {_fmt(float(high))}"

@@ -8,7 +8,8 @@
 ``rotorlab --version``
 
 Only the standard library is imported here: the console script must start fast, and Voilà
-runs in a child process (``python -m rotorlab._server``, Voilà with gzip and warm kernels) so that Ctrl-C and tests can stop it cleanly.
+runs in a child process (``python -m rotorlab._server``: Voilà with gzip, warm kernels and a
+static gallery) so that Ctrl-C and tests can stop it cleanly.
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ HOST = "127.0.0.1"
 DEFAULT_PORT = 8866
 TEMPLATE_NAME = "rotorlab"
 GALLERY_NOTEBOOK = "index.ipynb"
+GALLERY_URL = "voila/gallery"  # served by rotorlab._server.GalleryHandler
 # Every page view leaves a kernel behind (its shutdown on unload gets a 403, an open Voilà
 # bug), so idle kernels are culled; these defaults suit a laptop, tests pass shorter ones.
 DEFAULT_CULL_INTERVAL_S = 60
@@ -233,8 +235,21 @@ def open_when_listening(url: str, port: int, timeout_s: float = 120.0) -> None:
     threading.Thread(target=wait_then_open, daemon=True).start()
 
 
+def start_compiling(env: dict[str, str]) -> subprocess.Popen | None:
+    """Fill numba's cache with the simulation apps' kernels in one low-priority process
+    (``rotorlab.ui._warm``: it returns at once when the cache is already filled)."""
+    try:
+        return subprocess.Popen(
+            [sys.executable, "-m", "rotorlab.ui._warm"], env=env, stdin=subprocess.DEVNULL,
+            stdout=subprocess.DEVNULL, preexec_fn=lambda: os.nice(10),
+        )
+    except OSError:  # no harm done: the first simulation app then compiles them itself
+        return None
+
+
 def run_until_stopped(command: list[str], env: dict[str, str]) -> int:
     """Run the server; on Ctrl-C or SIGTERM stop it and wait, so its kernels are shut down."""
+    compiling = start_compiling(env)
     child = subprocess.Popen(command, env=env)
 
     def forward_sigterm(signum, frame):
@@ -255,6 +270,8 @@ def run_until_stopped(command: list[str], env: dict[str, str]) -> int:
         signal.signal(signal.SIGTERM, previous)
         if child.poll() is None:
             child.kill()
+        if compiling is not None and compiling.poll() is None:
+            compiling.kill()
 
 
 def check_culling(cull_interval: int, cull_idle_timeout: int) -> None:
@@ -273,7 +290,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
     env = voila_environment()
     base_url = f"http://{HOST}:{port}/"
     gallery = apps_dir / GALLERY_NOTEBOOK
-    open_url = f"{base_url}voila/render/{GALLERY_NOTEBOOK}" if gallery.is_file() else base_url
+    # the gallery as a plain page (rotorlab._server.GalleryHandler): no kernel, no widgets
+    open_url = f"{base_url}{GALLERY_URL}" if gallery.is_file() else base_url
     print(f"rotorlab: serving {apps_dir} on port {port}: {base_url}", flush=True)
     print(f"rotorlab: open {open_url}  (Ctrl-C stops the server)", flush=True)
     if not args.no_browser:
@@ -284,6 +302,15 @@ def cmd_serve(args: argparse.Namespace) -> int:
     command = voila_command(apps_dir, port, args.cull_interval, args.cull_idle_timeout,
                             args.warm_kernels)
     return run_until_stopped(command, env)
+
+
+def cmd_static_files(args: argparse.Namespace) -> int:
+    """Prepare the static files for a Voilà started otherwise (Binder: the notebook server's
+    Voilà extension) and print the Jupyter data folder and the bundle URL, one per line."""
+    root, bundle_url = static_files_root()
+    print(root)
+    print(bundle_url)
+    return 0
 
 
 # --------------------------------------------------------------------------- bench
@@ -370,6 +397,10 @@ def build_parser() -> argparse.ArgumentParser:
     serve.add_argument("--warm-kernels", type=int, default=DEFAULT_WARM_KERNELS, metavar="N",
                        help="kernels kept warm for new pages (default 2)")  # fmt: skip
     serve.set_defaults(func=cmd_serve)
+
+    static = commands.add_parser(
+        "static-files", help="prepare the apps' static files (for a Voilà started otherwise)")
+    static.set_defaults(func=cmd_static_files)
 
     bench = commands.add_parser("bench", help="run tests/benchmarks/bench_*.py, print a table")
     bench.add_argument("--quick", action="store_true", help="fewer repeats (smoke run)")

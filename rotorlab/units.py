@@ -16,9 +16,24 @@ _RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
 
 
 def _scale(value, factor: float):
-    if np.ndim(value) == 0:
-        return float(value) * factor
-    return np.asarray(value, dtype=float) * factor
+    # NaN passes through (a converter only changes the unit); strings, None, booleans and
+    # complex numbers are refused
+    if isinstance(value, bool | str | bytes) or value is None:
+        raise TypeError(f"value must be a real number or an array of them, got "
+                        f"{type(value).__name__} {value!r}")
+    try:
+        arr = np.asarray(value)
+    except ValueError as exc:  # ragged nested lists
+        raise TypeError(f"value must be a real number or an array of them, got {value!r:.80}"
+                        ) from exc
+    if arr.dtype.kind not in "iuf":
+        raise TypeError(f"value must be a real number or an array of them, got "
+                        f"{type(value).__name__} {value!r:.80}")
+    with np.errstate(over="ignore"):
+        out = arr.astype(float) * factor
+    if not np.all(np.isfinite(out) | ~np.isfinite(arr)):
+        raise ValueError(f"value={value!r:.80}: the converted value overflows double precision")
+    return float(out) if out.ndim == 0 else out
 
 
 def rpm(value):

@@ -47,7 +47,13 @@ APPS = [
     ui.RunupApp,
 ]
 #: clicks allowed per costly button (a simulation or a fit); other buttons are cheap
-BUTTON_BUDGET = {"run_button": 3, "fit_button": 1, "preset": 1}
+#: The defect app's sliders wait for Run (FIXED), so its errors show on these clicks.
+BUTTON_BUDGET = {
+    ("DefectSpectraApp", "run_button"): 8,
+    ("DefectSpectraApp", "preset"): 1,
+    ("RunupApp", "run_button"): 3,
+    ("SupportModelsApp", "fit_button"): 1,
+}
 #: controls the driver sets once and then leaves alone: (App, attribute) -> value
 FIXED = {("DefectSpectraApp", "auto_run"): False}
 #: figures whose builder masks a curve with NaN on purpose: rotorlab.plotting.rotor's Campbell
@@ -275,29 +281,37 @@ def drive(cls, seed):
     def snapshot():
         return [(c, current(c)) for c in controls]
 
-    valid = snapshot()  # the controls of the last valid state
+    # the controls at the last successful click of each button (a Run validates the settings
+    # it runs; the app's construction was one)
+    clicked_ok = {id(b): snapshot() for b in buttons}
     while len(times) < N_INTERACTIONS:
         usable = [
             b
             for b in buttons
-            if not b.disabled and clicks[name_of(b)] < BUTTON_BUDGET.get(name_of(b), 10**6)
+            if not b.disabled
+            and clicks[name_of(b)] < BUTTON_BUDGET.get((app_name, name_of(b)), 10**6)
         ]
-        if usable and rng.random() < 0.04:
+        if usable and rng.random() < 0.05:
             button = usable[int(rng.integers(len(usable)))]
             clicks[name_of(button)] += 1
             act(button.click, f"click {name_of(button)}")
             if app.last_error is not None:
                 errors += 1
-                # back to the controls of the last valid state, and the same click again
-                for control, value in reversed(valid):
-                    if current(control) != value and not control.disabled:
-                        act(lambda c=control, v=value: apply(c, v), f"restore {name_of(control)}")
+                # back to the controls of this button's last successful click, and again
+                for _ in range(2):  # in tree order; twice, as one control may move another
+                    for control, value in clicked_ok[id(button)]:
+                        if current(control) != value and not control.disabled:
+                            act(
+                                lambda c=control, v=value: apply(c, v),
+                                f"restore {name_of(control)} = {value!r}",
+                            )
                 act(button.click, f"click {name_of(button)} again")
                 assert app.last_error is None, (
                     f"{app_name}: {name_of(button)} still fails on the last valid settings: "
                     f"{app.last_error}"
                 )
                 recoveries += 1
+            clicked_ok[id(button)] = snapshot()
         else:
             enabled = [c for c in controls if not c.disabled]
             control = enabled[int(rng.integers(len(enabled)))]
@@ -315,8 +329,6 @@ def drive(cls, seed):
                     f"before) leaves the error {app.last_error!r}"
                 )
                 recoveries += 1
-        if app.last_error is None:
-            valid = snapshot()
     return dict(
         interactions=len(times),
         mean_ms=1e3 * float(np.mean(times)),

@@ -44,17 +44,24 @@ def fuzz(n):
                     suppress_health_check=list(HealthCheck))
 
 
+def _mostly(valid, special):
+    """``valid`` nine times in ten, else ``special``: with several arguments fuzzed at once,
+    about half the examples are then valid throughout and reach the computation."""
+    return st.one_of(*([valid] * 9), special)
+
+
 def num(low, high):
-    """A valid float in [low, high], or any of SPECIAL."""
-    return st.one_of(st.floats(low, high, allow_nan=False), st.sampled_from(SPECIAL))
+    """A valid float in [low, high] (either end included), or any of SPECIAL."""
+    return _mostly(st.one_of(st.floats(low, high, allow_nan=False), st.sampled_from([low, high])),
+                   st.sampled_from(SPECIAL))
 
 
 def integer(low, high):
-    return st.one_of(st.integers(low, high), st.sampled_from(SPECIAL))
+    return _mostly(st.integers(low, high), st.sampled_from(SPECIAL))
 
 
 def word(*allowed):
-    return st.one_of(st.sampled_from(allowed), st.sampled_from(("nope", "", None, 3, True)))
+    return _mostly(st.sampled_from(allowed), st.sampled_from(("nope", "", None, 3, True)))
 
 
 def _floats_in(value, seen=None):
@@ -180,8 +187,8 @@ def test_kinematics(b, wi, wo, alpha, slip, defect, n_h, n_s, fmax, t):
         assert np.all(np.isfinite(f.orders.bpfo))
     outcome(lambda: rl.defect_lines(f, defect, n_harmonics=n_h, n_sidebands=n_s,
                                     max_frequency=fmax),
-            ("defect", "n_harmonics", "n_sidebands", "max_frequency"))
-    outcome(lambda: rl.kinematic_state(f, t), "time")
+            ("freqs", "defect", "n_harmonics", "n_sidebands", "max_frequency"))
+    outcome(lambda: rl.kinematic_state(f, t), ("freqs", "time"))
 
 
 LOAD_NAMES = ("bearing", "radial_load", "axial_load", "load_angle", "cage_angle", "max_iter")
@@ -539,8 +546,8 @@ def test_markers_and_peaks(lines, tol, snr, pick, channel, defect, speed):
             finite=lambda m: [m.expected_hz, m.background])
     freqs = outcome(lambda: rl.bearing_frequencies(B, speed), "inner_speed")
     if freqs is not None:
-        outcome(lambda: rs.fault_markers(freqs, defect, max_frequency=tol * 100),
-                ("defect", "max_frequency"))
+        outcome(lambda: rs.fault_markers(freqs, defect, max_frequency=tol),
+                ("freqs", "defect", "max_frequency"))
 
 
 _FS_OT = 2000.0
@@ -600,7 +607,7 @@ def test_examples_and_rig_helpers(mass, phase, force, speed, n, kyy, overhang):
     outcome(lambda: examples.friswell_two_disc(n, kyy).mass, ("n_elements", "kyy"))
     outcome(lambda: examples.overhung_rotor(n, overhang=overhang).mass,
             ("n_elements", "overhang", "bearing"))
-    outcome(lambda: examples.overhung_disc(overhang + 0.1, 0.03).frequencies(speed),
+    outcome(lambda: examples.overhung_disc(overhang, 0.03).frequencies(speed),
             ("length", "speed"))
 
 
@@ -612,3 +619,38 @@ def test_examples_and_rig_helpers(mass, phase, force, speed, n, kyy, overhang):
 def test_thesis_rig(variant, value, name):
     outcome(lambda: examples.thesis_rig(variant, **{name: value})[0].mass,
             ("variant", name, "rig parameters", "did not converge", "clearance", "load"))
+
+
+# ------------------------------------------------------------------ units, torsion, results
+
+
+@fuzz(60)
+@given(value=st.one_of(st.floats(-1e6, 1e6), st.sampled_from(SPECIAL),
+                       st.sampled_from(SPECIAL_ARRAYS)))
+def test_unit_converters(value):
+    for convert in (rl.rpm, rl.to_rpm, rl.hz_to_rad_s, rl.rad_s_to_hz, rl.mm, rl.to_mm):
+        try:
+            out = convert(value)
+        except (TypeError, ValueError) as exc:
+            assert "value" in str(exc)
+            continue
+        # a converter changes the unit only: finite in, finite out (NaN passes through)
+        assert np.array_equal(np.isfinite(out), np.isfinite(np.asarray(value, dtype=float)))
+
+
+@fuzz(60)
+@given(node=integer(0, 6), amount=num(0.0, 10.0), n_modes=st.one_of(st.none(), integer(1, 8)),
+       direction=word("x", "y"), probe=integer(0, 6))
+def test_torsion_and_result_accessors(node, amount, n_modes, direction, probe):
+    rotor = ROTORS[0]
+    model = outcome(lambda: rl.TorsionalModel(rotor, inertias=[(node, amount)],
+                                              springs={0: 1e4}),
+                    ("inertias", "springs", "node"))
+    if model is not None:
+        outcome(lambda: rl.torsional_modes(model, n_modes), ("model", "n_modes"),
+                finite=lambda t: [t.frequencies_hz, t.shapes])
+    r = rl.unbalance_response(rotor, [10.0, 100.0], [(2, 1e-4, 0.0)])
+    outcome(lambda: r.amplitude(probe, direction), ("node", "direction"))
+    outcome(lambda: r.phase(probe, direction), ("node", "direction"))
+    outcome(lambda: r.orbit_axes(probe), "node")
+    outcome(lambda: rotor.node_at(amount), ("z", "no node there"))

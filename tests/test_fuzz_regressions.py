@@ -173,8 +173,16 @@ def test_memory_guards_refuse_before_allocating():
     t = np.arange(4000) / fs
     theta = 2 * np.pi * 10.0 * t
     x = np.sin(3 * theta)
-    with pytest.raises(ValueError, match="max_order: its transition band .* taps, more than"):
+    with pytest.raises(ValueError, match=r"max_order=1e-06: it must lie in \[0.001, 32\)"):
         rl.signal.order_spectrum(x, fs, theta, samples_per_rev=64, max_order=1e-6)
+    # a long filter within the limits is built, and the record is then too short for it
+    with pytest.raises(ValueError, match="x is too short"):
+        rl.signal.order_spectrum(x, fs, theta, samples_per_rev=64, max_order=1e-3)
+    # the filter-length guard itself: refused before a 2**22-tap filter is designed
+    from rotorlab.signal.order_tracking import _kaiser_lowpass
+
+    with pytest.raises(ValueError, match=r"max_order: .* taps, more than 4194304"):
+        _kaiser_lowpass(1e-4, 2e-4, 2000.0)
 
 
 # ------------------------------------------------------------ messages that named nothing

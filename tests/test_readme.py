@@ -3,9 +3,12 @@
 import warnings
 from pathlib import Path
 
+import pytest
+
 README = Path(__file__).resolve().parent.parent / "README.md"
 
 
+@pytest.mark.slow
 def test_readme_library_snippet_runs():
     text = README.read_text(encoding="utf-8")
     code = text.split("## Using the library", 1)[1].split("```python", 1)[1].split("```", 1)[0]

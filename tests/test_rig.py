@@ -53,6 +53,7 @@ def fit():
     return examples.fit_thesis_rig()
 
 
+@pytest.mark.slow
 def test_improved_model_fit_lands_within_a_few_percent_of_the_measurements(fit):
     # thesis Table 6.1, measured: 27.21, 31.35, 44.72, 169.27, 174.48 Hz. The fit reaches
     # 0.1–1.2 % (measured); 2 % is the test. The thesis's own improved model is off by up to
@@ -68,6 +69,7 @@ def test_improved_model_fit_lands_within_a_few_percent_of_the_measurements(fit):
                                fit.frequencies_hz, rtol=1e-12)
 
 
+@pytest.mark.slow
 def test_rig_fitted_is_the_fit_rounded(fit):
     # RIG_FITTED is the fit rounded to two digits (5 %), and as good: within 1.5 % (measured
     # 1.19 % at most)
@@ -77,6 +79,7 @@ def test_rig_fitted_is_the_fit_rounded(fit):
                                examples.THESIS_FREQUENCIES["measured"], rtol=0.015)
 
 
+@pytest.mark.slow
 def test_fitted_parameters_stay_inside_their_bounds(fit):
     for name, value in fit.parameters.items():
         low, high = examples.RIG_BOUNDS[name]

@@ -105,6 +105,7 @@ def test_motor_excitation_appears_at_the_belt_ratio_along_the_belt(rig):
         simulate_rotor(rotor, rl.rpm(600.0), 0.1, housings=housings, motor=(0, 1.0))
 
 
+@pytest.mark.slow
 def test_stft_order_ridge_peaks_where_the_linear_campbell_diagram_puts_the_criticals(rig):
     # A slow run-up with a 1 g unbalance (2–5 N at the criticals, against ~250 N of weight:
     # the bearings stay near their static operating point) through the first bending modes.

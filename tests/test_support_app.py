@@ -1,5 +1,5 @@
 """The support-models app and the rig table builder: every support model updates the
-figures, a slider step recomputes the improved model within the latency budget, the fit
+figures, a slider step recomputes the improved model (its time: tests/benchmarks), the fit
 button fits (one real fit, one fast fake), errors show in the status line, and the table
 shows exactly the frequencies of rotorlab.examples.thesis_rig_frequencies."""
 
@@ -128,6 +128,7 @@ def test_fit_button_with_fake_fit_sets_sliders_and_reports(monkeypatch):
     assert "Fitted" in app.status.value
 
 
+@pytest.mark.slow
 def test_real_fit_lands_within_one_and_a_half_percent():
     # thesis Table 6.1 measured; the fit reaches 0.1–1.2 % (tests/test_rig.py checks 2 %)
     app = SupportModelsApp()

@@ -42,11 +42,15 @@ APPS = [
 ]
 
 KERNEL = {"display_name": "Python 3", "language": "python", "name": "python3"}
+# Apps whose first run is a time simulation show their page first and simulate after
+BACKGROUND_FIRST_RUN = {"DefectSpectraApp", "RunupApp"}
 
 
 def app_notebook(module_class: str, title: str) -> nbformat.NotebookNode:
     nb = new_notebook(metadata={"kernelspec": KERNEL, "title": title})
-    nb.cells = [new_code_cell(f"from rotorlab.ui import {module_class}\n\n{module_class}().widget",
+    args = 'first_run="background"' if module_class in BACKGROUND_FIRST_RUN else ""
+    nb.cells = [new_code_cell(f"from rotorlab.ui import {module_class}\n\n"
+                              f"{module_class}({args}).widget",
                               id="app")]  # a fixed id: regenerating changes nothing
     return nb
 

@@ -56,6 +56,8 @@ class EllipticSolution(NamedTuple):
 #: (tests/test_hertz.py); beyond it the ellipse is practically a line contact and ℱ, ℰ lose
 #: their digits (at 1e13 the stiffness comes out 0).
 MAX_CURVATURE_RATIO = 1e4
+#: Largest normal load of one contact, N (a ball of a 10 m bearing crushed many times over).
+MAX_LOAD = 1e12
 
 
 def _check_ratio(curvature_ratio, name: str = "curvature_ratio") -> np.ndarray:
@@ -354,6 +356,9 @@ class PointContact:
         a = (6 k² ℰ W R / (π E′))^⅓, b = (6 ℰ W R / (π k E′))^⅓,
         δ = ℱ [9/(2 ℰ R) · (W/(π k E′))²]^⅓, p₀ = 3W/(2π a b)."""
         w = v.real_array("load", load, "N")
+        if np.any(w > MAX_LOAD):
+            raise ValueError(f"load={w[w > MAX_LOAD].ravel()[0]:.6g} N: a contact load must be "
+                             f"at most {MAX_LOAD:g} N")
         if np.any(w < 0.0):
             raise ValueError(
                 f"load={w[w < 0].ravel()[0]:.6g} N: a contact load must be >= 0 (contact "
@@ -376,6 +381,9 @@ class PointContact:
         d = v.real_array("deflection", deflection, "m")
         if np.any(d < 0.0):
             raise ValueError("deflection must be >= 0 m (a negative approach is a gap: no load)")
+        if np.any(d > v.MAX_LENGTH):
+            raise ValueError(f"deflection={d[d > v.MAX_LENGTH].ravel()[0]:.6g} m: it must be at "
+                             f"most {v.MAX_LENGTH:g} m")
         out = self.stiffness * d**1.5
         return float(out) if np.ndim(out) == 0 else out
 
@@ -393,13 +401,13 @@ def point_contact(Rx, Ry, effective_modulus, method: str = "exact", race: str = 
     ry = v.real_array("Ry", Ry, "m", positive_only=True)
     ep = v.real_array("effective_modulus", effective_modulus, "Pa", positive_only=True)
     v.broadcastable(("Rx", rx), ("Ry", ry), ("effective_modulus", ep))
+    rx, ry = np.minimum(rx, ry), np.maximum(rx, ry)
+    ratio = _check_ratio(ry / rx, "Ry/Rx")
     for name, arr, high in (("Rx", rx, v.MAX_LENGTH), ("Ry", ry, v.MAX_LENGTH),
                             ("effective_modulus", ep, v.MAX_MODULUS)):
         if np.any(arr > high):
             raise ValueError(f"{name} contains {arr[arr > high].ravel()[0]:.6g}: entries must "
                              f"be at most {high:g}")
-    rx, ry = np.minimum(rx, ry), np.maximum(rx, ry)
-    ratio = _check_ratio(ry / rx, "Ry/Rx")
     exact = ellipticity_exact(ratio)
     approx = ellipticity_brewe_hamrock(ratio)
     if rx.ndim == 0:

@@ -268,8 +268,10 @@ def _newton_step(jac, r, d, bearing):
 
     Directions in which no loaded ball resists (the null space of jac: all of them when no
     ball touches, the tangent of the clearance circle when only one does) get a push along
-    the residual of a tenth of the radial clearance (at least 0.1 µm), so the ring slides
-    until enough balls engage; the other directions take the Newton step."""
+    the residual of a tenth of the radial clearance or of the ring's displacement, whichever
+    is larger (at least 0.1 µm), so the ring slides until enough balls engage (a 3-ball
+    bearing whose one loaded ball does not line up with the load must slide far); the other
+    directions take the Newton step."""
     if not (np.all(np.isfinite(jac)) and np.all(np.isfinite(r))):
         raise ValueError("load_distribution: the contact forces overflow (not finite) on the "
                          "way to equilibrium; the load is too large for this bearing")
@@ -279,7 +281,7 @@ def _newton_step(jac, r, d, bearing):
     free = vt[~stiff]
     push = free.T @ (free @ r)
     if _norm(push) > 0.0:
-        gap = max(0.5 * abs(bearing.clearance), 1e-6)
+        gap = max(0.5 * abs(bearing.clearance), _norm(d), 1e-6)
         step = step + 0.1 * gap * push / _norm(push)
     return step
 

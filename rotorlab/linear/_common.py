@@ -88,6 +88,17 @@ def _gyroscopic_eig(M, K, G):
     eigenvalues λ = iω are found by ``eigh`` (Meirovitch's form; several times faster than a
     general eigen-solution). Raises LinAlgError if M or K is not positive definite."""
     n = M.shape[0]
+    if _is_modal_basis(M, K):
+        # mass-normalised modal coordinates (the reduced basis of campbell): R = I and
+        # L = diag(ω), so the factorisations are skipped (half the cost of a Campbell speed)
+        omega = np.sqrt(np.diag(K))
+        a = np.zeros((2 * n, 2 * n))
+        a[:n, n:] = np.diag(omega)
+        a[n:, :n] = -np.diag(omega)
+        a[n:, n:] = -G
+        w, y = sla.eigh(-1j * a, check_finite=False, driver="evd")
+        keep = w > 0.0
+        return 1j * w[keep], y[:n, keep] / omega[:, None]
     R = sla.cholesky(M, lower=True)
     k_t = sla.solve_triangular(R, sla.solve_triangular(R, K, lower=True).T, lower=True)
     g_t = sla.solve_triangular(R, sla.solve_triangular(R, G, lower=True).T, lower=True).T
@@ -100,6 +111,18 @@ def _gyroscopic_eig(M, K, G):
     p = sla.solve_triangular(L.T, y[:n], lower=False)
     q = sla.solve_triangular(R.T, p, lower=False)
     return 1j * w, q
+
+
+def _is_modal_basis(M, K) -> bool:
+    """M = I and K diagonal with positive entries, to rounding (1e-12 of the largest entry:
+    a projection on mass-normalised modes leaves ~1e-15)."""
+    n = M.shape[0]
+    k_diag = np.diag(K)
+    if k_diag.min(initial=1.0) <= 0.0:
+        return False
+    eye = np.eye(n)
+    return (np.abs(M - eye).max(initial=0.0) <= 1e-12
+            and np.abs(K - np.diag(k_diag)).max(initial=0.0) <= 1e-12 * k_diag.max())
 
 
 def state_space_eig(M, K, C):

@@ -124,7 +124,7 @@ def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
     supports = list(rotor.supports)
     series, weights = {}, {}
     for node, spec in dict(housings or {}).items():
-        if len(spec) not in (2, 3):
+        if not isinstance(spec, list | tuple) or len(spec) not in (2, 3):
             raise ValueError(f"housings[{node}]={spec!r}: give (k_x, k_y) in N/m, or "
                              "(k_x, k_y, mass) with the housing's mass in kg")
         series[node] = (v.positive(f"housings[{node}][0]", spec[0], "N/m"),

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
+from .. import _validate as v
 from ..rotor.torsion import TorsionalModel
 
 
@@ -27,6 +28,8 @@ def torsional_modes(model: TorsionalModel, n_modes: int | None = None) -> Torsio
     """Undamped torsional modes of ``model`` (a free shaft has one rigid-body rotation)."""
     if not isinstance(model, TorsionalModel):
         raise TypeError("model must be a TorsionalModel")
+    if n_modes is not None:
+        n_modes = v.integer("n_modes", n_modes, 1, None)
     J, K = model.matrices()
     w2, shapes = sla.eigh(K, J)
     # rigid-body rotations: the null space of K (exact to rounding, ~1e-16 of its largest

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import _validate as v
 from ..rotor.components import Unbalance
 from ..rotor.model import Rotor
 from ..rotor.supports import Housing, LinearBearing
@@ -29,16 +30,24 @@ class UnbalanceResponse:
 
     def amplitude(self, node: int, direction: str = "x") -> np.ndarray:
         """0-peak amplitude (m) of u_x or u_y at ``node``."""
-        return np.abs(self.response[:, node, "xy".index(direction)])
+        return np.abs(self.response[:, self._node(node), self._direction(direction)])
+
+    def _node(self, node) -> int:
+        return v.integer("node", node, 0, self.response.shape[1] - 1)
+
+    @staticmethod
+    def _direction(direction) -> int:
+        return "xy".index(v.choice("direction", direction, ("x", "y")))
 
     def phase(self, node: int, direction: str = "x") -> np.ndarray:
         """Phase (rad) of u_x or u_y at ``node`` relative to the unbalance reference."""
-        return np.angle(self.response[:, node, "xy".index(direction)])
+        return np.angle(self.response[:, self._node(node), self._direction(direction)])
 
     def orbit_axes(self, node: int):
         """Semi-major and semi-minor axes (m, 0-peak) of the orbit of ``node`` and its sense:
         +1 forward, −1 backward (from the forward and backward circular components
         r± = |X ± iY|/2)."""
+        node = self._node(node)
         x, y = self.response[:, node, 0], self.response[:, node, 1]
         r_f, r_b = np.abs(x + 1j * y) / 2.0, np.abs(x - 1j * y) / 2.0
         return r_f + r_b, np.abs(r_f - r_b), np.sign(r_f - r_b)

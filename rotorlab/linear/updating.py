@@ -26,6 +26,8 @@ def bending_frequencies(result: ModalResult, n_per_direction: int = 2):
     """(horizontal, vertical) bending frequencies (Hz), the lowest ``n_per_direction`` modes
     whose shaft motion is mostly along x (horizontal) or y (vertical). A degenerate pair of
     an isotropic rotor (any combination is a mode) is split by frequency order."""
+    v.instance("result", result, ModalResult)
+    n_per_direction = v.integer("n_per_direction", n_per_direction, 1, 1000)
     horizontal, vertical = [], []
     freqs = result.frequencies_hz
     i = 0
@@ -81,6 +83,13 @@ def update_model(evaluate: Callable[[dict], np.ndarray], measured, initial: dict
     least-squares sense of relative errors (optionally ``weights``). Parameters are searched
     in log space: stiffnesses span decades. A fit that does not converge is reported with
     ``success=False`` and a warning, and its parameters are the best found (never NaN)."""
+    if not callable(evaluate):
+        raise TypeError(f"evaluate must be a callable of the parameters, got "
+                        f"{type(evaluate).__name__}")
+    max_evaluations = v.iterations("max_evaluations", max_evaluations)
+    for name, value in (("initial", initial), ("bounds", bounds)):
+        if not isinstance(value, dict):
+            raise TypeError(f"{name} must be a dict name -> value, got {type(value).__name__}")
     measured = v.real_array("measured", measured, "Hz", positive_only=True)
     names = list(initial)
     if set(bounds) != set(names):

@@ -78,7 +78,7 @@ class JeffcottRotor:
         for name in ("support_stiffness_x", "support_stiffness_y"):
             value = v.positive_or_inf(name, getattr(self, name), "N/m")
             if math.isfinite(value):
-                v.bounded(name, value, v.MAX_COEFFICIENT, "N/m (math.inf for rigid)")
+                v.bounded(name, value, v.MAX_COEFFICIENT, "N/m", kind="positive")
             object.__setattr__(self, name, value)
 
     @classmethod

@@ -183,6 +183,7 @@ class Rotor:
     def node_at(self, z: float, tol: float = 1e-9) -> int:
         """The node at axial position ``z`` (m); raises if no node lies within ``tol`` m."""
         z = v.real("z", z, "m")
+        tol = v.non_negative("tol", tol, "m")
         pos = self.node_positions
         i = int(np.argmin(np.abs(pos - z)))
         if abs(pos[i] - z) > tol:

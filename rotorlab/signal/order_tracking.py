@@ -66,6 +66,7 @@ SPLINE_FRACTION = 0.05  # upsample in time until f_pass ≤ this × the sampling
 MAX_FINE_SAMPLES = 2**25  # cap on the fine angle grid (268 MB of float64 per channel)
 TACHO_METHODS = ("cubic", "linear")
 MAX_TAPS = 2**22  # longest anti-alias FIR filter (32 MiB), taps
+MIN_ORDER = 1e-3  # smallest max_order, cycles/rev
 
 
 # ---------------------------------------------------------------- results
@@ -221,9 +222,14 @@ def check_orders(samples_per_rev, max_order) -> tuple[int, float]:
     if max_order is None:
         return spr, spr / DEFAULT_OVERSAMPLING
     max_order = v.real("max_order", max_order)
-    if not 0.0 < max_order < spr / 2.0:
+    if max_order < MIN_ORDER:
+        raise ValueError(f"max_order={max_order:.6g}: it must lie in [{MIN_ORDER:g}, "
+                         f"{spr / 2:.6g}) cycles/rev (below a thousandth of an order the "
+                         "anti-alias filters would need millions of taps)")
+    if not max_order < spr / 2.0:
         raise ValueError(
-            f"max_order={max_order:.6g}: it must lie in (0, {spr / 2:.6g}), below the angular "
+            f"max_order={max_order:.6g}: it must lie in [{MIN_ORDER:g}, {spr / 2:.6g}), below "
+            "the angular "
             f"Nyquist samples_per_rev/2 = {spr}/2 orders (orders above it fold back); raise "
             f"samples_per_rev to at least {math.floor(2 * max_order) + 1}")
     return spr, max_order
@@ -247,7 +253,12 @@ def _check_band_limit(fs: float, max_order: float, top_speed: float) -> float:
 def _kaiser_lowpass(f_pass: float, f_stop: float, rate: float) -> np.ndarray:
     """Odd-length linear-phase FIR low-pass, passband [0, f_pass], stopband [f_stop, rate/2]
     (Hz or orders, with ``rate`` in the same unit per sample), ATTENUATION_DB."""
-    numtaps, beta = sps.kaiserord(ATTENUATION_DB, (f_stop - f_pass) / (rate / 2.0))
+    width = (f_stop - f_pass) / (rate / 2.0)
+    if not width > 1e-9:  # a transition band narrower than that needs billions of taps
+        raise ValueError(f"max_order: its anti-alias transition band ({f_stop - f_pass:.3g} "
+                         f"against a rate of {rate:.3g} per sample) is too narrow for a filter; "
+                         "raise max_order (or lower fs)")
+    numtaps, beta = sps.kaiserord(ATTENUATION_DB, width)
     numtaps += 1 - numtaps % 2
     if numtaps > MAX_TAPS:
         raise ValueError(

@@ -30,6 +30,8 @@ from .. import _validate as v
 MIN_SAMPLES = 16
 #: Sampling rates accepted, Hz (their reciprocals and the spectral scalings stay finite).
 MIN_FS, MAX_FS = 1e-9, 1e12
+#: Largest magnitude of a sample: powers (x², x⁴ for the kurtosis) stay finite.
+MAX_SIGNAL = 1e60
 DETRENDS = ("constant", "linear", None)
 # amplitudes below reference × DB_FLOOR are shown at 20·log10(DB_FLOOR) = −300 dB, not −inf
 DB_FLOOR = 1e-15
@@ -54,6 +56,10 @@ def check_signal(x, name: str = "x", min_samples: int = MIN_SAMPLES,
         raise ValueError(
             f"{name} has shape {arr.shape}: it must be (n_t,) or (n_channels, n_t), time last"
         )
+    if arr.size and np.max(np.abs(arr)) > MAX_SIGNAL:
+        raise ValueError(f"{name} contains {arr.ravel()[np.argmax(np.abs(arr))]:.6g}: its "
+                         f"entries must be at most {MAX_SIGNAL:g} in magnitude (spectra square "
+                         "them); rescale the signal or change its unit")
     if arr.shape[-1] < min_samples:
         raise ValueError(
             f"{name} has n_t={arr.shape[-1]} samples along its last (time) axis: "

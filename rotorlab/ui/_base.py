@@ -4,6 +4,7 @@ and a guard that keeps the last valid figures when a callback fails."""
 from __future__ import annotations
 
 import html
+import threading
 import traceback
 
 import ipywidgets as widgets
@@ -13,6 +14,21 @@ _ERROR_STYLE = (
     "font-family:system-ui,sans-serif;"
 )
 _INFO_STYLE = "color:#555;padding:2px 0;font-family:system-ui,sans-serif;font-size:90%;"
+_PREPARING_STYLE = (
+    "color:#7a4b00;background:#fff4e0;border-left:4px solid #f0a020;padding:10px 14px;"
+    "margin:6px 0;font-family:system-ui,sans-serif;"
+)
+#: How long a background first run waits before it starts (s): Voilà's page fetches the state
+#: of every widget when its scripts have loaded, and a simulation holding the GIL would make
+#: the page wait for it.
+FIRST_RUN_DELAY_S = 0.5
+FIRST_RUN_MODES = ("now", "background")
+
+
+def preparing_placeholder(text: str) -> widgets.HTML:
+    """What stands where figures will be while the first (heavy) run is computed."""
+    return widgets.HTML(f'<div class="rotorlab-preparing" style="{_PREPARING_STYLE}">⏳ '
+                        f"{html.escape(text)}</div>")
 
 
 class App:
@@ -50,6 +66,26 @@ class App:
             traceback.print_exc()
             return None
         return result
+
+    def _run_in_background(self, fn, delay_s: float = FIRST_RUN_DELAY_S) -> threading.Thread:
+        """Run ``fn`` in a daemon thread after ``delay_s`` (the page is shown first); any
+        failure is shown in the app like a callback's."""
+        def target():
+            self._guarded(fn)
+
+        thread = threading.Timer(delay_s, target)
+        thread.daemon = True
+        thread.start()
+        self._background = thread
+        return thread
+
+    def wait(self, timeout: float | None = None) -> bool:
+        """Wait for a background run to finish (tests, scripts); True when none is left."""
+        thread = getattr(self, "_background", None)
+        if thread is not None:
+            thread.join(timeout)
+            return not thread.is_alive()
+        return True
 
     def _ipython_display_(self):  # pragma: no cover - notebook convenience
         from IPython.display import display

@@ -23,6 +23,7 @@ import time
 
 import ipywidgets as widgets
 
+from .. import _validate as v
 from ..bearing import bearing
 from ..plotting.spectra import (
     amplitude_spectrum_figure,
@@ -32,7 +33,7 @@ from ..plotting.spectra import (
 from ..signal.defect_analysis import defect_spectra
 from ..sim import Spall, simulate_bearing
 from ..units import rpm
-from ._base import App
+from ._base import FIRST_RUN_MODES, App, preparing_placeholder
 from ._controls import _LAYOUT, _STYLE, dropdown, log_slider, slider, table_html
 from ._figure import FigureWidget
 
@@ -79,8 +80,12 @@ class DefectSpectraApp(App):
 
     title = "Bearing defects: spectra and envelope analysis"
 
-    def __init__(self):
+    def __init__(self, *, first_run: str = "now"):
+        """``first_run="now"`` simulates the defaults before the app is returned (notebooks,
+        tests); ``"background"`` returns at once with the controls and a "preparing the
+        simulation" note, and simulates in a background thread (the Voilà app)."""
         super().__init__()
+        v.choice("first_run", first_run, FIRST_RUN_MODES)
         self._loading = False
         self.defect = widgets.ToggleButtons(options=DEFECTS, value="outer",
                                             description="defect", style=_STYLE)
@@ -135,15 +140,12 @@ class DefectSpectraApp(App):
         self.timings: dict[str, float] = {}
         self._healthy_cache = None
 
-        self._set_busy("the first run")
-        try:
-            self.result = self._compute()  # the defaults: an error here is a bug, not input
-        finally:
-            self._clear_busy()
-        self.time_figure = FigureWidget(time_signal_figure(self.result))
-        self.spectrum_figure = FigureWidget(amplitude_spectrum_figure(self.result))
-        self.envelope_figure = FigureWidget(envelope_spectrum_figure(self.result))
-        self._render_report()
+        self.result = None
+        self.time_figure = self.spectrum_figure = self.envelope_figure = None
+        self.figures = widgets.VBox([preparing_placeholder(
+            "Preparing the simulation of the 6206 with the default spall (a second or two; the "
+            "first time on a new machine also ~10 s to compile it). The controls can be set "
+            "meanwhile.")])
 
         self._inputs = [self.defect, self.width, self.depth, self.angle, self.speed, self.load,
                         self.clearance, self.slip, self.duration, self.fs, self.noise,
@@ -172,10 +174,28 @@ class DefectSpectraApp(App):
             widgets.HBox([controls, self.report]),
             widgets.HBox([self.run_button, self.auto_run, self.progress, self.busy]),
             self.status,
-            self.time_figure,
-            self.spectrum_figure,
-            self.envelope_figure,
+            self.figures,
         ])
+        if first_run == "now":
+            self._first_run()  # the defaults: an error here is a bug, not input
+        else:
+            self._set_busy("preparing the simulation…")
+            self._run_in_background(self._first_run)
+
+    def _first_run(self):
+        """Simulate and analyse the current settings and put the figures up (new
+        FigureWidgets, so a page that connects later still gets them whole)."""
+        self._set_busy("the first run")
+        try:
+            result = self._compute()
+            figures = [FigureWidget(build(result)) for build in (
+                time_signal_figure, amplitude_spectrum_figure, envelope_spectrum_figure)]
+        finally:
+            self._clear_busy()
+        self.result = result
+        self.time_figure, self.spectrum_figure, self.envelope_figure = figures
+        self.figures.children = figures
+        self._render_report()
         self._show_info(self._done_text())
 
     # --- settings from the controls ------------------------------------------------------
@@ -313,6 +333,9 @@ class DefectSpectraApp(App):
         keep the last plots. Returns the result, or None if the input was not possible."""
         if self.running:  # a click that arrived during a run
             return None
+        if self.time_figure is None:  # no figures yet: this is the first run
+            self._guarded(self._first_run)
+            return self.result
         start = time.perf_counter()
         self._set_busy("starting")
         try:

@@ -28,6 +28,7 @@ import time
 import ipywidgets as widgets
 import numpy as np
 
+from .. import _validate as v
 from ..bearing import bearing
 from ..examples import (
     RIG_FITTED,
@@ -46,7 +47,7 @@ from ..plotting.runup import (
 from ..signal.runup_analysis import runup_analysis
 from ..sim import Spall, runup, simulate_rotor
 from ..units import rpm
-from ._base import App
+from ._base import FIRST_RUN_MODES, App, preparing_placeholder
 from ._controls import _LAYOUT, _STYLE, dropdown, slider
 from ._figure import FigureWidget
 
@@ -90,8 +91,13 @@ class RunupApp(App):
 
     title = "Run-up and order tracking"
 
-    def __init__(self):
+    def __init__(self, *, first_run: str = "now"):
+        """``first_run="now"`` simulates the defaults before the app is returned (notebooks,
+        tests); ``"background"`` returns at once with the controls, a "preparing the
+        simulation" note and the progress bar, and simulates in a background thread (the
+        Voilà app: the page shows at once, even while numba compiles on a new machine)."""
         super().__init__()
+        v.choice("first_run", first_run, FIRST_RUN_MODES)
         self.unbalance = widgets.ToggleButtons(options=UNBALANCES, value=0.030,
                                                description="unbalance mass", style=_STYLE)
         self.top_speed = widgets.ToggleButtons(options=TOP_SPEEDS, value=1200.0,
@@ -124,20 +130,13 @@ class RunupApp(App):
         self.sim = None
         self._sim_settings = None
 
-        # the defaults: an error here is a bug, not input
-        self._start("the first run")
-        try:
-            self._simulate()
-            self._stage(2, "analysing")
-            self.result = self._analyse()
-        finally:
-            self._finish()
-        self.campbell_figure = FigureWidget(stft_campbell_figure(self.result))
-        self.order_map_figure = FigureWidget(order_map_figure(self.result))
-        self.cut_figure = FigureWidget(order_cut_figure(self.result))
-        self.spectra_figure = FigureWidget(runup_spectra_figure(self.result))
-        self.progress.value = self.progress.max
-        self.progress.bar_style = "success"
+        self.result = None
+        self.campbell_figure = self.order_map_figure = self.cut_figure = None
+        self.spectra_figure = None
+        self.figures = widgets.VBox([preparing_placeholder(
+            "Preparing the simulation: the thesis rig is run up with the default settings "
+            "(a few seconds; the first time on a new machine also ~10–30 s to compile it). "
+            "The controls can be set meanwhile.")])
 
         for control in (self.unbalance, self.top_speed, self.runup_time, self.defect,
                         self.motor):
@@ -159,12 +158,13 @@ class RunupApp(App):
             controls,
             widgets.HBox([self.run_button, self.progress, self.busy]),
             self.status,
-            self.campbell_figure,
-            self.order_map_figure,
-            self.cut_figure,
-            self.spectra_figure,
+            self.figures,
         ])
-        self._show_info(self._done_text())
+        if first_run == "now":
+            self._first_run()  # the defaults: an error here is a bug, not input
+        else:
+            self._start("preparing the simulation…")
+            self._run_in_background(self._first_run)
 
     # --- settings ------------------------------------------------------------------------
     def _settings(self) -> tuple:
@@ -199,6 +199,31 @@ class RunupApp(App):
         self.run_button.icon = "play"
 
     # --- the computation -----------------------------------------------------------------
+    def _first_run(self):
+        """Simulate and analyse the defaults and put the figures up (new FigureWidgets, so
+        a page that connects later still gets them whole)."""
+        self._start("the first run")
+        try:
+            self._simulate()
+            self._stage(2, "analysing")
+            result = self._analyse()
+            self._stage(2, "drawing")
+            figures = [FigureWidget(build(result)) for build in (
+                stft_campbell_figure, order_map_figure, order_cut_figure,
+                runup_spectra_figure)]
+        except BaseException:
+            self.progress.bar_style = "danger"
+            raise
+        finally:
+            self._finish()
+        self.result = result
+        (self.campbell_figure, self.order_map_figure, self.cut_figure,
+         self.spectra_figure) = figures
+        self.figures.children = figures
+        self.progress.value = self.progress.max
+        self.progress.bar_style = "success"
+        self._show_info(self._done_text())
+
     def _simulate(self):
         """Simulate the run-up with the current settings into ``self.sim``."""
         global _compiled
@@ -260,6 +285,9 @@ class RunupApp(App):
         keep the last plots. Returns the analysis, or None."""
         if self.running:  # a click that arrived during a run
             return None
+        if self.campbell_figure is None:  # the first run failed: this is the first run
+            self._guarded(self._first_run)
+            return self.result
         start = time.perf_counter()
         self._start("starting")
         drawn = None
@@ -284,7 +312,7 @@ class RunupApp(App):
 
     def reanalyse(self):
         """Analyse the last simulation again (sensor, STFT segment) and redraw."""
-        if self.running:
+        if self.running or self.result is None:
             return None
         result = self._guarded(self._analyse)
         if result is None or self._guarded(self._draw, result) is None:
@@ -295,6 +323,8 @@ class RunupApp(App):
 
     # --- callbacks -----------------------------------------------------------------------
     def _on_simulation_input(self, _change):
+        if self.result is None:  # the first run is still going: it keeps the defaults
+            return
         if self._settings() == self._sim_settings:
             self._show_info(self._done_text())
         else:
@@ -306,6 +336,8 @@ class RunupApp(App):
         self.reanalyse()
 
     def _on_display_input(self, _change):
+        if self.result is None:
+            return
         if self._guarded(self._draw, self.result) is not None:
             self._show_info(self._done_text())
 

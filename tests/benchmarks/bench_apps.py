@@ -6,9 +6,10 @@ on the wire and slider latency are there) against servers it starts itself:
 (a) gallery visible after `rotorlab serve` starts (baseline: the server's first HTTP answer
     of a static file, same start); the gallery must load no plotting library;
 (b) every app opened 10 s after a fresh server start (one start per app), in a fresh
-    profile: median and worst first render;
-(c) settled first render: once every kernel pool is filled and quiet (at least 90 s, quick:
-    30 s, after start), fresh profile per app;
+    profile: median and worst first render, from the click at 10 s (a refused connection is
+    retried every 50 ms, as a user pressing reload);
+(c) settled first render: once the kernel pool is filled and every kernel quiet (at least
+    90 s, quick: 30 s, after start), fresh profile per app;
 (d) first-view and repeat-view bytes per app (repeat: a new tab in the same profile);
 (e) slider latency per app (keydown to the first frame showing a redrawn figure);
 (f) the idle server after every page is closed and culled: CPU over 10 s, memory of the
@@ -167,23 +168,26 @@ def open_at_start(browser, notebook: str, index: int) -> dict:
                                    cull_idle_timeout=CULL_IDLE_TIMEOUT_S,
                                    wait_http=False)  # fmt: skip
     try:
+        answers: dict = {}
+        answering = first_answer_thread(server.static_url(), server.started_at, answers)
         time.sleep(max(0.0, server.started_at + OPEN_AT_S - time.time()))
-        try:
-            static_s = harness.fetch_time(server.static_url(), repeat=1)
-        except OSError:
-            static_s = None  # not even listening at 10 s
         context = browser.new_context()
+        clicked_at = time.time()  # a refused connection is retried: the user's wait counts
         view = harness.open_view(context, server.url(notebook), notebook,
                                  retry_refused_s=RENDER_TIMEOUT_S)  # fmt: skip
         try:
-            harness.wait_rendered(view, RENDER_TIMEOUT_S)
-            render_s = view.render_s
+            state = harness.wait_rendered(view, RENDER_TIMEOUT_S)
+            render_s = (state["timeOrigin"] + state["renderedAt"]) / 1000 - clicked_at
         except TimeoutError:
             render_s = None
-        opened_after_s = view.started_at - server.started_at
+        opened_after_s = clicked_at - server.started_at
         record = harness.view_record(view, view.meter.snapshot())
-        record.update(opened_after_start_s=opened_after_s, static_fetch_at_open_s=static_s,
-                      render_s=render_s, problems=view.meter.problems())  # fmt: skip
+        record["render_from_connected_navigation_s"] = record["render_s"]
+        record["connected_after_start_s"] = view.started_at - server.started_at
+        answering.join(timeout=1)
+        record.update(opened_after_start_s=opened_after_s, render_s=render_s,
+                      server_first_answer_s=answers.get("first_answer_s"),
+                      problems=view.meter.problems())  # fmt: skip
         view.close()
         context.close()
         return record
@@ -195,7 +199,8 @@ def open_at_start(browser, notebook: str, index: int) -> dict:
 
 
 def wait_culled(server, n_pool: int, timeout_s: float) -> float | None:
-    """Seconds until only the n_pool pooled kernels are left (None: not within timeout_s)."""
+    """Seconds until no more than the n_pool kernels of the settled server are left (None:
+    not within timeout_s)."""
     start = time.monotonic()
     while time.monotonic() - start < timeout_s:
         if memory_kernels(server) <= n_pool:
@@ -266,11 +271,12 @@ def main(quick: bool = False, apps: list[str] | None = None) -> list[dict]:
 
             log("waiting for the server to settle")
             try:
-                server.wait_settled([harness.GALLERY, *harness.app_notebooks()], 600)
+                server.wait_settled(300 if quick else 600, min_age_s=settle_min_s)
             except TimeoutError as exc:
                 rows.append(error_row("settling (pools filled, kernels quiet)", exc))
-            time.sleep(max(0.0, server.started_at + settle_min_s - time.time()))
             report["settled_after_s"] = time.time() - server.started_at
+            # the kernels of a settled server with no page open: what culling must return to
+            n_idle_kernels = report["idle_kernels"] = memory_kernels(server)
             static_s = harness.fetch_time(server.static_url(), repeat=5)
             report["static_fetch_s"] = static_s
             for notebook in notebooks:
@@ -297,8 +303,7 @@ def main(quick: bool = False, apps: list[str] | None = None) -> list[dict]:
 
             log("waiting for culling, then measuring the idle server")
             try:
-                n_pool = 1 + len(harness.app_notebooks())  # pool_size=1 per notebook
-                idle = report["idle"] = measure_idle(server, n_pool, cpu_window_s)
+                idle = report["idle"] = measure_idle(server, n_idle_kernels, cpu_window_s)
                 save()
                 rows.extend(idle_rows(idle))
             except Exception as exc:  # noqa: BLE001
@@ -378,19 +383,19 @@ def at_start_rows(at_start: dict) -> list[dict]:
     renders = {nb: r["render_s"] for nb, r in at_start.items()}
     never = [nb for nb, s in renders.items() if s is None]
     times = [RENDER_TIMEOUT_S if s is None else s for s in renders.values()]
-    statics = [r["static_fetch_at_open_s"] for r in at_start.values()
-               if r["static_fetch_at_open_s"] is not None]  # fmt: skip
+    statics = [r["server_first_answer_s"] for r in at_start.values()
+               if r["server_first_answer_s"] is not None]  # fmt: skip
     static_s = statistics.median(statics) if statics else None
     worst_nb = max(renders, key=lambda nb: RENDER_TIMEOUT_S if renders[nb] is None else renders[nb])
     suffix = f"; never rendered: {never}" if never else ""
     median, worst = statistics.median(times), max(times)
     return [
         row(f"app opened {OPEN_AT_S:g} s after start, first render, median of {len(times)}"
-            f"{suffix}", median, "static file fetch at 10 s (median)", static_s,
+            f"{suffix}", median, "server's first HTTP answer after start (median)", static_s,
             f"rotorlab_s ≤ {AT_START_MEDIAN_S:g} s", median <= AT_START_MEDIAN_S and not never),
         row(f"app opened {OPEN_AT_S:g} s after start, first render, worst "
             f"({worst_nb.removesuffix('.ipynb')})", worst,
-            "static file fetch at 10 s (median)", static_s,
+            "server's first HTTP answer after start (median)", static_s,
             f"rotorlab_s ≤ {AT_START_WORST_S:g} s", worst <= AT_START_WORST_S and not never),
     ]  # fmt: skip
 

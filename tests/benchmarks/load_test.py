@@ -163,7 +163,7 @@ def run(n_students: int, timeout_s: float = 300.0, settle_timeout_s: float = 240
     watchdog.daemon = True
     watchdog.start()
     try:
-        server.wait_settled([harness.GALLERY, *harness.app_notebooks()], settle_timeout_s)
+        server.wait_settled(settle_timeout_s)
         result["settled_after_s"] = time.time() - server.started_at
         result["idle_before"] = idle = idle_memory(server)
         log(f"N={n_students}: settled, idle {idle['total_rss_mb']:.0f} MB, "
@@ -338,7 +338,7 @@ def table(results: list[dict]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser = argparse.ArgumentParser(prog="load_test.py", description=__doc__.split("\n")[0])
     parser.add_argument("--students", type=int, nargs="+", default=[10], metavar="N",
                         help=f"class sizes, one run each (≤ {MAX_STUDENTS})")  # fmt: skip
     parser.add_argument("--timeout", type=float, default=300.0, metavar="S",

@@ -86,7 +86,9 @@ PAGE_ERROR_TEXTS = (
 )
 # Server log lines that mean a page did not get (or lost) its kernel, or a cell failed.
 SERVER_ERROR_PATTERNS = (
-    r"\[Voila\] ERROR",
+    r"\[\w*Voila\] ERROR",
+    r"rotorlab: a warm kernel failed",
+    r"rotorlab: warm-up of kernel",
     r"Traceback \(most recent call last\)",
     r"Kernel does not exist",
     r"KernelRestarter: restarting kernel",
@@ -143,17 +145,32 @@ class VoilaServer:
     def log(self) -> str:
         return self.log_path.read_text(errors="replace")
 
-    def pool_is_filled(self, notebook: str) -> bool:
-        """Whether Voilà has started a new pooled kernel for `notebook` since its last use.
+    def pool_is_filled(self, notebook: str | None = None) -> bool:
+        """Whether the server's pool of ready kernels is full again (for `notebook`).
 
-        Voilà logs one "filled" line per pooled kernel started (at start-up, then after every
-        use) and one "Using pre-heated kernel" line per page served from the pool. "Filled"
-        comes when the notebook starts executing, not when it is done: see kernels_are_quiet.
+        Two kinds of pool, told apart by their log lines: Voilà's preheating (one kernel
+        per notebook; one "Kernel pool of NB is filled" line per pooled kernel started, one
+        "Using pre-heated kernel: ID for NB" per page served from it; "filled" comes when the
+        notebook starts executing, not when it is done: see kernels_are_quiet), and
+        rotorlab's warm kernels (rotorlab._server: "N of M warm kernel(s) ready" after each
+        refill, "page served by warm kernel ID" per page). With neither in the log, True.
         """
-        log, name = self.log(), re.escape(notebook)
-        filled = len(re.findall(rf"Kernel pool of {name} is filled", log))
-        used = len(re.findall(rf"Using pre-heated kernel: \S+ for {name}$", log, re.M))
-        return filled >= used + 1
+        log = self.log()
+        if "Kernel pool of" in log:
+            names = [notebook] if notebook else set(re.findall(r"Kernel pool of (\S+) is", log))
+            for name in names:
+                name = re.escape(name)
+                filled = len(re.findall(rf"Kernel pool of {name} is filled", log))
+                used = len(re.findall(rf"Using pre-heated kernel: \S+ for {name}$", log, re.M))
+                if filled < used + 1:
+                    return False
+            return True
+        ready = list(re.finditer(r"(\d+) of (\d+) warm kernel\(s\) ready", log))
+        if ready:
+            last = ready[-1]
+            served = log.rfind("page served by warm kernel")
+            return int(last[1]) >= int(last[2]) and last.start() > served
+        return True
 
     def kernel_models(self) -> list[dict]:
         """The REST models of the kernels the log says were started and not shut down."""
@@ -183,9 +200,6 @@ class VoilaServer:
                 return False
         return True
 
-    def all_pools_filled(self, notebooks: list[str]) -> bool:
-        return all(self.pool_is_filled(nb) for nb in notebooks)
-
     def wait_pool_ready(self, notebook: str, timeout_s: float = POOL_REFILL_TIMEOUT_S) -> None:
         """Wait until `notebook` has a fully executed preheated kernel and nothing else runs."""
         self._wait(lambda: self.pool_is_filled(notebook) and self.kernels_are_quiet(),
@@ -196,9 +210,11 @@ class VoilaServer:
         (plotly's views answer their kernel once drawn) and pool refills are done."""
         self._wait(self.kernels_are_quiet, "the kernels to go quiet", timeout_s)
 
-    def wait_settled(self, notebooks: list[str], timeout_s: float = POOL_REFILL_TIMEOUT_S):
-        """Every notebook's pool filled and every kernel quiet (the server has settled)."""
-        self._wait(lambda: self.all_pools_filled(notebooks) and self.kernels_are_quiet(),
+    def wait_settled(self, timeout_s: float = POOL_REFILL_TIMEOUT_S, min_age_s: float = 20.0):
+        """Every kernel pool filled and every kernel quiet, and at least min_age_s since the
+        start (before its first log lines a pool cannot be told from no pool)."""
+        time.sleep(max(0.0, self.started_at + min_age_s - time.time()))
+        self._wait(lambda: self.pool_is_filled() and self.kernels_are_quiet(),
                    "every kernel pool to be filled and quiet", timeout_s)  # fmt: skip
 
     def server_errors(self, since_char: int = 0) -> list[str]:
