@@ -51,11 +51,17 @@ def bounded(name: str, value, high: float, unit: str = "", *, kind: str = "non_n
     """A finite scalar checked as ``kind`` ("real", "positive" or "non_negative", with those
     functions' messages) and at most ``high`` in magnitude: the physical range of model
     parameters, which keeps the assembled matrices far from overflow. A "positive" one must
-    also be at least ``high`` × POSITIVE_SPAN (a subnormal 5e-324 kg is not a mass)."""
+    also be at least ``high`` × POSITIVE_SPAN (a subnormal 5e-324 kg is not a mass), and so
+    must a "non_negative" one that is not 0."""
     value = {"real": real, "positive": positive, "non_negative": non_negative}[kind](
         name, value, unit)
-    if kind == "positive" and value < high * POSITIVE_SPAN:
-        return in_range(name, value, high * POSITIVE_SPAN, high, unit)
+    floor = high * POSITIVE_SPAN
+    if kind == "positive" and value < floor:
+        return in_range(name, value, floor, high, unit)
+    if kind == "non_negative" and 0.0 < value < floor:
+        raise ValueError(f"{name}={_fmt(value)} {unit}".rstrip()
+                         + f": it must be 0 or lie in [{_fmt(floor)}, {_fmt(float(high))}]"
+                         + (f" {unit}" if unit else ""))
     if abs(value) > high:
         raise ValueError(f"{name}={_fmt(value)} {unit}".rstrip()
                          + f": its magnitude must be at most {_fmt(float(high))}"
@@ -225,6 +231,15 @@ def finite_result(name: str, value, what: str) -> None:
 def real_array(name: str, value, unit: str = "", *, positive_only: bool = False) -> np.ndarray:
     """A float array with only finite entries (optionally all > 0). Strings, booleans,
     complex numbers, None and ragged lists are refused (TypeError naming ``name``)."""
+    if isinstance(value, float | int | np.floating | np.integer) and not isinstance(value, bool):
+        x = float(value)  # one number: plain floats are several times cheaper than arrays
+        if not math.isfinite(x):
+            raise ValueError(f"{name} contains {x} {unit}".rstrip()
+                             + ": every entry must be finite")
+        if positive_only and x <= 0.0:
+            raise ValueError(f"{name} contains {x:.6g} {unit}".rstrip()
+                             + ": entries must be > 0")
+        return np.array(x)
     if isinstance(value, np.ndarray) and value.dtype.kind == "f":
         arr = value.astype(float, copy=False)
     else:
@@ -237,6 +252,15 @@ def real_array(name: str, value, unit: str = "", *, positive_only: bool = False)
                             f"{type(value).__name__} {value!r:.80}"
                             + (" (of dtype " + str(raw.dtype) + ")" if raw.ndim else ""))
         arr = raw.astype(float)
+    if arr.ndim == 0:
+        x = float(arr)
+        if not math.isfinite(x):
+            raise ValueError(f"{name} contains {x} {unit}".rstrip()
+                             + ": every entry must be finite")
+        if positive_only and x <= 0.0:
+            raise ValueError(f"{name} contains {x:.6g} {unit}".rstrip()
+                             + ": entries must be > 0")
+        return arr
     if not np.all(np.isfinite(arr)):
         bad = arr[~np.isfinite(arr)].ravel()[0]
         raise ValueError(f"{name} contains {bad} {unit}".rstrip() + ": every entry must be finite")

@@ -181,8 +181,8 @@ def _thesis_rig(variant, clearance, parameters, *, on_housings):
         raise ValueError(f"unknown rig parameters {sorted(unknown)}; "
                          f"known: {sorted(RIG_PARAMETERS)}")
     par = {**RIG_PARAMETERS, **parameters}
-    for name, value in par.items():
-        v.positive(name, value)
+    for name, value in par.items():  # N/m or N·m/rad: from a slack spring to a rigid one
+        v.in_range(name, v.positive(name, value), 1.0, v.MAX_COEFFICIENT)
     dim = RIG_DIMENSIONS
     shaft = [
         ShaftSection(dim["lead"], 0.030, material=STEEL, n_elements=5),

@@ -18,6 +18,11 @@ _RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
 def _scale(value, factor: float):
     # NaN passes through (a converter only changes the unit); strings, None, booleans and
     # complex numbers are refused
+    if isinstance(value, float | int | np.floating | np.integer) and not isinstance(value, bool):
+        out = float(value) * factor  # Python floats overflow to inf without a warning
+        if math.isinf(out) and math.isfinite(float(value)):
+            raise ValueError(f"value={value!r}: the converted value overflows double precision")
+        return out
     if isinstance(value, bool | str | bytes) or value is None:
         raise TypeError(f"value must be a real number or an array of them, got "
                         f"{type(value).__name__} {value!r}")

@@ -24,17 +24,23 @@ X0 = np.sin(2 * np.pi * 50.0 * np.arange(256) / FS0)
 
 @pytest.fixture(scope="module")
 def rot():
-    return rl.Rotor([rl.ShaftSection(0.5, 0.03, n_elements=4)],
-                    [rl.Disc.from_geometry(2, 0.2, 0.02)],
-                    [rl.LinearBearing(0, 1e7), rl.LinearBearing(4, 1e7)])
+    return rl.Rotor(
+        [rl.ShaftSection(0.5, 0.03, n_elements=4)],
+        [rl.Disc.from_geometry(2, 0.2, 0.02)],
+        [rl.LinearBearing(0, 1e7), rl.LinearBearing(4, 1e7)],
+    )
 
 
 @pytest.fixture(scope="module")
 def srot():
     """A small rotor on two nonlinear 6206 ball bearings, for simulate_rotor."""
-    return rl.linearise_ball_bearings(rl.Rotor(
-        [rl.ShaftSection(0.3, 0.03, n_elements=3)], [rl.Disc.from_geometry(1, 0.1, 0.02)],
-        [rl.BallBearingSupport(0, B), rl.BallBearingSupport(3, B)]))
+    return rl.linearise_ball_bearings(
+        rl.Rotor(
+            [rl.ShaftSection(0.3, 0.03, n_elements=3)],
+            [rl.Disc.from_geometry(1, 0.1, 0.02)],
+            [rl.BallBearingSupport(0, B), rl.BallBearingSupport(3, B)],
+        )
+    )
 
 
 @pytest.fixture(scope="module")
@@ -97,8 +103,11 @@ def test_geometry_out_of_double_range_names_the_dimension():
         rl.BallBearing(9, 1e-320, 0.046, 0.00518, 0.00518)
     with pytest.raises(ValueError, match=r"ball_diameter=1e-05 m: it must be at least 0.001"):
         rl.BallBearing(9, 1e-5, 1.0, 0.52e-5, 0.52e-5)
-    with pytest.raises(ValueError, match=r"outer_diameter=1e\+200 m: its magnitude must be at "
-                                         r"most 100 m"):
+    with pytest.raises(
+        ValueError,
+        match=r"outer_diameter=1e\+200 m: its magnitude must be at "
+        r"most 100 m",
+    ):
         rl.Disc.from_geometry(3, 1e200, 0.02)
 
 
@@ -109,8 +118,9 @@ def test_simulate_bearing_checks_its_sequences():
     with pytest.raises(ValueError, match="initial_velocity=0.0: it must be a sequence of 2"):
         rl.simulate_bearing(B, 100.0, 500.0, 0.01, 5000.0, initial_velocity=0.0)
     with pytest.raises(TypeError, match=r"defects must be a list of Spall, got a single Spall"):
-        rl.simulate_bearing(B, 100.0, 500.0, 0.01, 5000.0,
-                            defects=rl.sim.Spall("outer", 1e-3, 1e-5))
+        rl.simulate_bearing(
+            B, 100.0, 500.0, 0.01, 5000.0, defects=rl.sim.Spall("outer", 1e-3, 1e-5)
+        )
     with pytest.raises(TypeError, match=r"waviness\[0\] must be a Waviness"):
         rl.simulate_bearing(B, 100.0, 500.0, 0.01, 5000.0, waviness=[1.0])
 
@@ -120,8 +130,11 @@ def test_simulate_rotor_refuses_what_broke_the_kernel(srot):
     # sampling rate of 5e-324 Hz a ZeroDivisionError
     with pytest.raises(ValueError, match=r"contact_damping=1e\+30 N·s/m: its magnitude must be"):
         rl.simulate_rotor(srot, 100.0, 0.01, 2000.0, contact_damping=1e30)
-    with pytest.raises(ValueError, match=r"duration=0.02 s at fs=4.94066e-324 Hz gives fewer "
-                                         r"than 2 samples"):
+    with pytest.raises(
+        ValueError,
+        match=r"duration=0.02 s at fs=4.94066e-324 Hz gives fewer "
+        r"than 2 samples",
+    ):
         rl.simulate_rotor(srot, 100.0, 0.02, fs=5e-324)
     # the largest damping accepted needs more substeps than allowed: a clear error, no hang
     with pytest.raises(ValueError, match=r"fs=2000 Hz: a stable RK4 step needs .* substeps"):
@@ -137,7 +150,8 @@ def test_signal_functions_name_the_argument():
     linear = rl.signal.tacho_to_angle(pulses, 4, 0.05, method="linear")
     cubic = rl.signal.tacho_to_angle(pulses, 4, 0.05)
     assert isinstance(linear, float) and linear == pytest.approx(cubic) == pytest.approx(
-        2 * math.pi * 5 / 4)
+        2 * math.pi * 5 / 4
+    )
     # match_peaks: OverflowError from 10**(1e308/20)
     spec = rl.signal.spectrum(X0, FS0)
     with pytest.raises(ValueError, match=r"min_snr_db=1e\+308 dB: it must lie in \[-300, 300\]"):
@@ -164,8 +178,11 @@ def test_unsupported_rotor_is_valid_for_frf_and_unbalance(free):
 
 def test_memory_guards_refuse_before_allocating():
     # were attempts to allocate 11.9 GiB, 16 GiB and 16 GiB
-    with pytest.raises(ValueError, match=r"n_elements=10000: it would need an array of .* GiB, "
-                                         r"above the limit of 2 GiB"):
+    with pytest.raises(
+        ValueError,
+        match=r"n_elements=10000: it would need an array of .* GiB, "
+        r"above the limit of 2 GiB",
+    ):
         rl.Rotor([rl.ShaftSection(0.5, 0.03, n_elements=10000)])
     with pytest.raises(ValueError, match=r"nfft=2147483648: it would need .* GiB"):
         rl.signal.spectrum(X0, FS0, nfft=2**31)
@@ -191,8 +208,10 @@ def test_memory_guards_refuse_before_allocating():
 def test_vague_messages_now_name_the_argument(rot, srot):
     with pytest.raises(ValueError, match=r"n_basis=-5: it must lie in \[1, inf\]"):
         rl.modal(rot, n_modes=4, n_basis=-5)
-    held = rl.Rotor([rl.ShaftSection(0.5, 0.03, n_elements=2)],
-                    supports=[rl.Joint("cylindrical", i) for i in range(3)])
+    held = rl.Rotor(
+        [rl.ShaftSection(0.5, 0.03, n_elements=2)],
+        supports=[rl.Joint("cylindrical", i) for i in range(3)],
+    )
     with pytest.raises(ValueError, match="no free degree of freedom"):
         rl.modal(held)
     with pytest.raises(ValueError, match="no free degree of freedom"):
@@ -240,13 +259,12 @@ def test_curvature_ratio_beyond_the_solver_is_refused():
     assert np.isfinite(c.stiffness) and c.stiffness > 0 and np.isfinite(c.first_kind)
 
 
-@pytest.mark.xfail(strict=True, reason="needs a ModalResult.overdamped flag in "
-                   "rotorlab/linear/modal.py, which the mode-ordering work owns")
 def test_an_overdamped_mode_is_reported_as_overdamped():
-    rotor = rl.Rotor([rl.ShaftSection(0.5, 0.03, n_elements=4)],
-                     [rl.Disc.from_geometry(2, 0.2, 0.02)],
-                     [rl.LinearBearing(0, 1e7), rl.LinearBearing(4, 1e7),
-                      rl.LinearBearing(0, 0.0, cxx=1e4)])
+    rotor = rl.Rotor(
+        [rl.ShaftSection(0.5, 0.03, n_elements=4)],
+        [rl.Disc.from_geometry(2, 0.2, 0.02)],
+        [rl.LinearBearing(0, 1e7), rl.LinearBearing(4, 1e7), rl.LinearBearing(0, 0.0, cxx=1e4)],
+    )
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # no divide-by-zero warning on the way
         m = rl.modal(rotor)
@@ -256,10 +274,11 @@ def test_an_overdamped_mode_is_reported_as_overdamped():
 
 def test_an_overdamped_mode_has_a_damping_ratio_of_one_never_nan():
     # how it is reported today: ζ = 1 and an infinite log decrement, never NaN
-    rotor = rl.Rotor([rl.ShaftSection(0.5, 0.03, n_elements=4)],
-                     [rl.Disc.from_geometry(2, 0.2, 0.02)],
-                     [rl.LinearBearing(0, 1e7), rl.LinearBearing(4, 1e7),
-                      rl.LinearBearing(0, 0.0, cxx=1e4)])
+    rotor = rl.Rotor(
+        [rl.ShaftSection(0.5, 0.03, n_elements=4)],
+        [rl.Disc.from_geometry(2, 0.2, 0.02)],
+        [rl.LinearBearing(0, 1e7), rl.LinearBearing(4, 1e7), rl.LinearBearing(0, 0.0, cxx=1e4)],
+    )
     with np.errstate(divide="ignore"):
         m = rl.modal(rotor)
         log_dec = m.log_decrements
@@ -267,8 +286,9 @@ def test_an_overdamped_mode_has_a_damping_ratio_of_one_never_nan():
     assert np.all((z >= -1e-9) & (z <= 1.0)) and not np.any(np.isnan(log_dec))
     assert np.all(np.isinf(log_dec[z == 1.0])) and np.any(z == 1.0)
     # a 1e12 N·s/m damper clamps its node: every mode left is lightly damped and finite
-    clamped = rl.Rotor(rotor.shaft, rotor.discs, [rl.LinearBearing(0, 1e7, cxx=1e12),
-                                                  rl.LinearBearing(4, 1e7)])
+    clamped = rl.Rotor(
+        rotor.shaft, rotor.discs, [rl.LinearBearing(0, 1e7, cxx=1e12), rl.LinearBearing(4, 1e7)]
+    )
     assert np.all(np.isfinite(rl.modal(clamped).log_decrements))
 
 
@@ -288,6 +308,22 @@ def test_a_preloaded_bearing_reaches_equilibrium_under_a_tiny_load():
     for load in (1e-12, 1e-9, 1e-3):
         ld = rl.load_distribution(five, load)
         assert ld.n_loaded == 5 and ld.residual < 1e-7
+
+
+def test_a_three_ball_bearing_slides_until_a_second_ball_engages():
+    # found by the fuzz tests: one loaded ball that does not line up with the load leaves a
+    # tangential residual (here 99.8 N of 1000 N); the push along the free direction was a
+    # tenth of the clearance (0.05 µm) per step, too little to reach the next ball in 100
+    three = rl.bearing("6206", n_balls=3, clearance=-1e-6)
+    ld = rl.load_distribution(three, 1000.0, load_angle=0.0, cage_angle=0.1)
+    assert ld.residual <= 1e-10 * 1000.0 + 1e-8 and ld.n_loaded >= 2
+    f = np.array(
+        [
+            np.sum(ld.loads * np.cos(ld.contact_angles) * np.cos(ld.ball_angles)),
+            np.sum(ld.loads * np.cos(ld.contact_angles) * np.sin(ld.ball_angles)),
+        ]
+    )
+    np.testing.assert_allclose(f, [1000.0, 0.0], atol=1e-6)
 
 
 def test_flags_must_be_booleans_and_numpy_numbers_are_numbers(rot):
@@ -338,3 +374,17 @@ def test_bearing_forces_of_a_rotor_run_are_checked_for_finiteness(srot, monkeypa
     monkeypatch.setattr(rotor_sim.kern, "integrate_rotor", poisoned)
     with pytest.raises(ValueError, match=r"non-finite state or bearing force"):
         rl.simulate_rotor(srot, 100.0, 0.005, 2000.0)
+
+
+def test_ball_forces_of_a_bearing_run_are_checked_for_finiteness(monkeypatch):
+    from rotorlab.sim import bearing_sim
+
+    original = bearing_sim.kern.integrate_rk4
+
+    def poisoned(*args):
+        original(*args)
+        args[-1][...] = np.nan  # the ball forces
+
+    monkeypatch.setattr(bearing_sim.kern, "integrate_rk4", poisoned)
+    with pytest.raises(ValueError, match=r"non-finite state or ball force"):
+        rl.simulate_bearing(B, 100.0, 500.0, 0.005, 5000.0)

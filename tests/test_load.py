@@ -145,7 +145,6 @@ def test_kyy_follows_the_hertz_power_law_without_clearance():
     assert k8 / k1 == pytest.approx(2.0, rel=1e-6)
 
 
-@pytest.mark.slow
 def test_varying_compliance_is_non_monotonic_in_clearance():
     # the quasi-static vibration at the ball-pass rate changes with clearance, but not
     # monotonically: as the clearance grows the number of loaded balls steps down, and the

@@ -42,7 +42,6 @@ def test_app_builds_with_the_default_run_up():
     assert len(a.campbell_figure.data) == 5 and len(a.spectra_figure.data) == 4
 
 
-@pytest.mark.slow
 def test_run_button_simulates_and_the_progress_reaches_the_end(app):
     seen = []
     app.progress.observe(lambda c: seen.append(c["new"]), names="value")
@@ -61,7 +60,6 @@ def test_run_button_simulates_and_the_progress_reaches_the_end(app):
     assert heat.max() <= 1000.0
 
 
-@pytest.mark.slow
 def test_analysis_settings_reanalyse_without_simulating(app):
     sim = app.sim
     app.housing.value = "A"
@@ -78,7 +76,6 @@ def test_analysis_settings_reanalyse_without_simulating(app):
     assert app.campbell_figure.data[0].zmin == pytest.approx(z0 + 20.0)
 
 
-@pytest.mark.slow
 def test_a_failing_run_shows_its_message_and_the_app_stays_usable(app, monkeypatch):
     result = app.result
 
@@ -94,7 +91,6 @@ def test_a_failing_run_shows_its_message_and_the_app_stays_usable(app, monkeypat
     assert app.run() is not None and app.last_error is None
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("builder", list(BUILDERS), ids=lambda b: b.__name__)
 def test_builders_update_in_place_without_latex(app, builder):
     fig = builder(app.result)

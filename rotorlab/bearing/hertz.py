@@ -58,16 +58,44 @@ class EllipticSolution(NamedTuple):
 MAX_CURVATURE_RATIO = 1e4
 #: Largest normal load of one contact, N (a ball of a 10 m bearing crushed many times over).
 MAX_LOAD = 1e12
+#: Reduced radii accepted, m.
+RADIUS_RANGE = (1e-9, 1e3)
 
 
 def _check_ratio(curvature_ratio, name: str = "curvature_ratio") -> np.ndarray:
     ratio = v.real_array(name, curvature_ratio)
-    ok = (ratio >= 1.0) & (ratio <= MAX_CURVATURE_RATIO)
-    if not np.all(ok):
-        bad = ratio[~ok].ravel()[0]
+    if ratio.ndim == 0:  # one contact: plain floats are several times cheaper
+        r = float(ratio)
+        ok = 1.0 <= r <= MAX_CURVATURE_RATIO
+    else:
+        ok = bool(np.all((ratio >= 1.0) & (ratio <= MAX_CURVATURE_RATIO)))
+    if not ok:
+        bad = ratio[~((ratio >= 1.0) & (ratio <= MAX_CURVATURE_RATIO))].ravel()[0]
         raise ValueError(f"{name}={bad:.6g}: it must lie in [1, {MAX_CURVATURE_RATIO:g}] "
                          "(R_y/R_x of a point contact)")
     return ratio
+
+
+def _check_contact(rx, ry, ep) -> None:
+    """Point-contact inputs: broadcastable, a curvature ratio the solver handles, radii and
+    modulus within range (checked on floats for one contact, on arrays otherwise)."""
+    limits = (("Rx", rx, RADIUS_RANGE), ("Ry", ry, RADIUS_RANGE),
+              ("effective_modulus", ep, (1e3, v.MAX_MODULUS)))
+    if rx.ndim == ry.ndim == ep.ndim == 0:
+        x, y = float(rx), float(ry)
+        _check_ratio(np.asarray(max(x, y) / min(x, y)), "Ry/Rx")
+        for name, arr, (low, high) in limits:
+            if not low <= float(arr) <= high:
+                raise ValueError(f"{name} contains {float(arr):.6g}: entries must lie in "
+                                 f"[{low:g}, {high:g}]")
+        return
+    v.broadcastable(("Rx", rx), ("Ry", ry), ("effective_modulus", ep))
+    with np.errstate(over="ignore"):
+        _check_ratio(np.maximum(rx, ry) / np.minimum(rx, ry), "Ry/Rx")
+    for name, arr, (low, high) in limits:
+        if np.any((arr < low) | (arr > high)):
+            raise ValueError(f"{name} contains {arr[(arr < low) | (arr > high)].ravel()[0]:.6g}"
+                             f": entries must lie in [{low:g}, {high:g}]")
 
 
 def _hertz_ratio_and_slope(u):
@@ -369,9 +397,11 @@ class PointContact:
         a = np.cbrt(6.0 * k**2 * e * w * R / (math.pi * ep))
         b = np.cbrt(6.0 * e * w * R / (math.pi * k * ep))
         delta = f * np.cbrt(9.0 / (2.0 * e * R) * (w / (math.pi * k * ep)) ** 2)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            p0 = np.where(w > 0.0, 1.5 * w / (math.pi * a * b), 0.0)
-        if w.ndim == 0:
+        # p₀ = 3W/(2πab) with ab = (6ℰWR/(πE′))^⅔ k^⅓, written without the division by ab
+        # (which underflows to 0 for a subnormal load)
+        p0 = 1.5 / math.pi * np.cbrt(w) / (np.cbrt(6.0 * e * R / (math.pi * ep)) ** 2
+                                           * np.cbrt(k))
+        if np.ndim(a) == 0:
             a, b, delta, p0 = float(a), float(b), float(delta), float(p0)
             w = float(w)
         return ContactUnderLoad(w, a, b, p0, delta)
@@ -400,14 +430,9 @@ def point_contact(Rx, Ry, effective_modulus, method: str = "exact", race: str = 
     rx = v.real_array("Rx", Rx, "m", positive_only=True)
     ry = v.real_array("Ry", Ry, "m", positive_only=True)
     ep = v.real_array("effective_modulus", effective_modulus, "Pa", positive_only=True)
-    v.broadcastable(("Rx", rx), ("Ry", ry), ("effective_modulus", ep))
+    _check_contact(rx, ry, ep)
     rx, ry = np.minimum(rx, ry), np.maximum(rx, ry)
-    ratio = _check_ratio(ry / rx, "Ry/Rx")
-    for name, arr, high in (("Rx", rx, v.MAX_LENGTH), ("Ry", ry, v.MAX_LENGTH),
-                            ("effective_modulus", ep, v.MAX_MODULUS)):
-        if np.any(arr > high):
-            raise ValueError(f"{name} contains {arr[arr > high].ravel()[0]:.6g}: entries must "
-                             f"be at most {high:g}")
+    ratio = ry / rx
     exact = ellipticity_exact(ratio)
     approx = ellipticity_brewe_hamrock(ratio)
     if rx.ndim == 0:

@@ -36,7 +36,8 @@ class ModalResult:
     eigenvalues : λ = −ζω_n + iω_d (1/s), one per mode (positive imaginary part).
     frequencies_hz : damped natural frequencies ω_d/2π, Hz.
     natural_frequencies_hz : undamped |λ|/2π, Hz.
-    damping_ratios : ζ = −Re λ / |λ|; log_decrements : 2πζ/√(1 − ζ²).
+    damping_ratios : ζ = −Re λ / |λ|; log_decrements : 2πζ/√(1 − ζ²) (infinite for the
+        ``overdamped`` modes, ζ = 1).
     whirl : "forward" / "backward" / "mixed" / "planar" per mode.
     shapes : complex mode shapes on all DOFs (constrained ones zero), shape (n_dofs, n_modes),
         each normalised to a largest translation of 1.
@@ -66,9 +67,19 @@ class ModalResult:
         return -self.eigenvalues.real / np.abs(self.eigenvalues)
 
     @property
+    def overdamped(self) -> np.ndarray:
+        """True for modes that do not oscillate (ζ ≥ 1 to rounding: a real eigenvalue, no
+        damped frequency); their log decrement is infinite."""
+        return self.damping_ratios >= 1.0 - 1e-12
+
+    @property
     def log_decrements(self) -> np.ndarray:
+        """2πζ/√(1 − ζ²), infinite for overdamped modes (:attr:`overdamped`)."""
         z = self.damping_ratios
-        return 2.0 * math.pi * z / np.sqrt(1.0 - z**2)
+        oscillating = ~self.overdamped
+        out = np.full(z.shape, np.inf)
+        out[oscillating] = 2.0 * math.pi * z[oscillating] / np.sqrt(1.0 - z[oscillating] ** 2)
+        return out
 
     @property
     def n_modes(self) -> int:

@@ -127,9 +127,11 @@ def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
         if not isinstance(spec, list | tuple) or len(spec) not in (2, 3):
             raise ValueError(f"housings[{node}]={spec!r}: give (k_x, k_y) in N/m, or "
                              "(k_x, k_y, mass) with the housing's mass in kg")
-        series[node] = (v.positive(f"housings[{node}][0]", spec[0], "N/m"),
-                        v.positive(f"housings[{node}][1]", spec[1], "N/m"))
-        weights[node] = v.non_negative(f"housings[{node}][2]", spec[2], "kg") \
+        series[node] = tuple(
+            v.in_range(f"housings[{node}][{j}]", v.positive(f"housings[{node}][{j}]", spec[j],
+                                                             "N/m"), 1.0, v.MAX_COEFFICIENT,
+                       "N/m") for j in (0, 1))
+        weights[node] = v.bounded(f"housings[{node}][2]", spec[2], v.MAX_MASS, "kg") \
             if len(spec) == 3 else 0.0
     # the linear part: each ball bearing's tilt bushing, on a housing spring where one is given
     # (the housing's own weight sags its springs and so moves the load split too)
@@ -145,7 +147,8 @@ def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
     K = asm.K[np.ix_(asm.free, asm.free)]
     f = asm.static_load[asm.free].copy()
     if extra_loads is not None:
-        n_rotor = rotor.assembled.M.shape[0]
+        # the rotor's own DOFs (its ball bearings cannot be assembled before they have loads)
+        n_rotor = 4 * rotor.n_nodes + 2 * sum(isinstance(s, Housing) for s in rotor.supports)
         extra = _extra_loads(extra_loads, n_rotor)
         padded = np.zeros(asm.M.shape[0])
         padded[:n_rotor] = extra

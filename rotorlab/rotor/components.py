@@ -44,7 +44,12 @@ class Disc:
                              f"outer_diameter={outer_diameter:.6g} m")
         m = material.density * math.pi * (outer_diameter**2 - inner_diameter**2) * width / 4.0
         ip = m * (outer_diameter**2 + inner_diameter**2) / 8.0
-        return cls(node, m, ip, ip / 2.0 + m * width**2 / 12.0, name)
+        try:
+            return cls(node, m, ip, ip / 2.0 + m * width**2 / 12.0, name)
+        except ValueError as exc:  # the derived mass or inertia out of range: say from what
+            raise ValueError(f"outer_diameter={outer_diameter:.6g} m, width={width:.6g} m, "
+                             f"inner_diameter={inner_diameter:.6g} m give a disc whose {exc}"
+                             ) from None
 
     @property
     def inertia_ratio(self) -> float:

@@ -29,6 +29,17 @@ MAX_SUBSTEPS = 100_000
 MAX_STEPS = 2_000_000_000
 
 
+def sample_count(duration: float, fs: float) -> int:
+    """round(duration × fs) + 1 output samples; refused (naming both) when that product is
+    beyond any record (it would overflow the integer conversion)."""
+    span = duration * fs
+    if not span <= MAX_STEPS:
+        raise ValueError(f"duration={duration:.6g} s at fs={fs:.6g} Hz gives {span:.3g} "
+                         f"samples: at most {MAX_STEPS:.3g} are allowed; shorten duration or "
+                         "lower fs")
+    return int(round(span)) + 1
+
+
 def check_steps(n_sub: int, n_t: int, fs: float) -> None:
     """Refuse a fixed-step run that needs more than MAX_SUBSTEPS substeps per sample (the
     contact stiffness or damping against ``fs``) or more than MAX_STEPS steps in all."""
@@ -161,7 +172,7 @@ def simulate_bearing(
     if resolution is not None and duration < 1.0 / v.positive("resolution", resolution, "Hz"):
         raise ValueError(f"duration={duration:.6g} s is too short for a resolution of "
                          f"{resolution:.6g} Hz: it needs at least {1 / resolution:.6g} s")
-    n_t = int(round(duration * fs)) + 1
+    n_t = sample_count(duration, fs)
     if n_t < 2:
         raise ValueError(f"duration={duration:.6g} s at fs={fs:.6g} Hz gives fewer than 2 samples")
     over = v.integer("oversample", oversample, 1, 64)
@@ -215,9 +226,10 @@ def simulate_bearing(
         stats = {"accepted": int(counters[0]), "rejected": int(counters[1]),
                  "smallest_step": float(counters[2])}
     elapsed = time.perf_counter() - start
-    if not np.all(np.isfinite(states)):
-        raise ValueError("the integration diverged (non-finite state): the time step is too "
-                         "large for the contact stiffness; give more substeps or use dopri5")
+    if not (np.all(np.isfinite(states)) and np.all(np.isfinite(forces))):
+        raise ValueError("the integration diverged (non-finite state or ball force): the time "
+                         "step is too large for the contact stiffness; give more substeps or "
+                         "use dopri5")
     if over > 1:
         t_out = t_out[::over]
         states = np.concatenate([anti_alias_decimate(states[:8], over), states[8:, ::over]])

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,7 +23,7 @@ from ..rotor.components import Unbalance
 from ..rotor.model import GRAVITY, Rotor
 from ..rotor.supports import BallBearingSupport, LinearBearing
 from . import _kernels as kern
-from .bearing_sim import MAX_SUBSTEPS, check_steps
+from .bearing_sim import MAX_SUBSTEPS, check_steps, sample_count
 from .defects import Spall
 from .pack import HousingModel, pack_defects, pack_params
 from .profiles import SpeedProfile, constant
@@ -80,8 +81,11 @@ def craig_bampton(rotor: Rotor, bearing_nodes, cutoff_hz: float = 1500.0) -> Red
     kii = K[np.ix_(interior, interior)]
     kib = K[np.ix_(interior, boundary)]
     try:
-        psi = -sla.solve(0.5 * (kii + kii.T), kib, assume_a="pos")
-    except (sla.LinAlgError, ValueError) as exc:
+        with warnings.catch_warnings():
+            # an ill-conditioned interior is a rigid-body motion to rounding: not a warning
+            warnings.simplefilter("error", sla.LinAlgWarning)
+            psi = -sla.solve(0.5 * (kii + kii.T), kib, assume_a="pos")
+    except (sla.LinAlgError, sla.LinAlgWarning, ValueError) as exc:
         raise ValueError("with its bearing nodes held the rotor can still move as a rigid body: "
                          "at least two bearings (or other supports) are needed") from exc
     w2, phi = sla.eigh(0.5 * (kii + kii.T), M[np.ix_(interior, interior)])
@@ -255,7 +259,7 @@ def simulate_rotor(
     housings = dict(housings or {})
     defects = {node: v.items_of(f"defects[{node}]", d, Spall)
                for node, d in (defects or {}).items()}
-    n_samples = int(round(duration * fs)) + 1
+    n_samples = sample_count(duration, fs)
     if n_samples < 2:
         raise ValueError(f"duration={duration:.6g} s at fs={fs:.6g} Hz gives fewer than 2 "
                          "samples: raise fs or duration")

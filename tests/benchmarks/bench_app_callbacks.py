@@ -111,12 +111,14 @@ def _load_rows(repeat: int, number: int) -> list[dict]:
 
     rows = []
     app = LoadDistributionApp()
+    redraw = {}
     for name, control, values in (
         ("cage-angle step", app.cage_angle, np.arange(1.0, 11.0)),
         ("load-direction step", app.load_angle, np.arange(-89.0, -79.0)),
         ("clearance step", app.clearance, np.arange(30.0, 35.0, 0.5)),
     ):
         t_app = timeit_best(_cycle(control, list(values)), repeat, number)
+        redraw[name] = t_app
         b = app.state["b"]
         t_bare = timeit_best(lambda b=b: rl.load_distribution(b, 1000.0), repeat, number)
         rows.append(
@@ -131,26 +133,21 @@ def _load_rows(repeat: int, number: int) -> list[dict]:
         )
 
     # a new load recomputes everything (the equilibrium, the stiffness over a pitch, the
-    # curve); against the same analysis called bare
+    # curve: 20 + 3 + 123 equilibria, solved together) and redraws; against a cage step, the
+    # same redraw after one equilibrium. Target: it follows a drag like the closed-form steps
+    # (it cost 290 ms on average, 980 ms at worst, when the curve was solved one equilibrium
+    # at a time)
     app.clearance.value = 40.0
     t_new = timeit_best(_fresh(app.radial, 1000.0, 1.01), repeat, number)
     b = app.state["b"]
-
-    def bare(fr=1234.5):
-        rl.load_distribution(b, fr)
-        la.pitch_stiffness(b, fr)
-        la.peak_to_peak_at(b, fr)
-        la.compliance_sweep(b, fr)
-
-    t_bare = timeit_best(bare, repeat, number)
     rows.append(
         row(
             "load app: new radial load",
             t_new,
-            "its analysis, called bare",
-            t_bare,
-            "ratio < 1.5",
-            t_new / t_bare < 1.5,
+            "load app: cage-angle step",
+            redraw["cage-angle step"],
+            f"rotorlab_s < {DRAG_S * 1e3:.0f} ms",
+            t_new < DRAG_S,
         )
     )
     # a load seen before comes from the caches (the step the test suite used to time)

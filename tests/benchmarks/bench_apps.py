@@ -58,8 +58,9 @@ SLIDER_TARGET_S = {
 }
 IDLE_CPU_SHARE = 0.02
 IDLE_KERNEL_MB, IDLE_TOTAL_MB = 180.0, 1200.0
-# Short culling, so that the idle phase comes soon after the last page closes; a page in use
-# keeps its websocket open and is not culled (MappingKernelManager.cull_connected=False).
+# Short culling on the server of the settled visits, so that the idle phase comes soon after
+# the last page closes; a page in use keeps its websocket open and is not culled
+# (cull_connected=False), and on the settled server a page connects within seconds.
 CULL_INTERVAL_S, CULL_IDLE_TIMEOUT_S = 5, 60
 RENDER_TIMEOUT_S = 300.0
 
@@ -163,9 +164,10 @@ def measure_gallery(browser, server) -> dict:
 
 def open_at_start(browser, notebook: str, index: int) -> dict:
     """A fresh server; at OPEN_AT_S after its start, a fresh profile opens notebook."""
+    # culling as `rotorlab serve` by default: a shorter idle timeout culls a page's kernel
+    # while the page, on a machine busy starting up, has not connected to it yet
     server = harness.launch_server(harness.ARTIFACTS / f"bench-apps-start-{index}.log",
-                                   cull_interval=CULL_INTERVAL_S,
-                                   cull_idle_timeout=CULL_IDLE_TIMEOUT_S,
+                                   cull_interval=60, cull_idle_timeout=120,
                                    wait_http=False)  # fmt: skip
     try:
         answers: dict = {}

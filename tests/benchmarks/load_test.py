@@ -11,9 +11,9 @@ the server log), and, once every page is closed, whether the kernels are culled 
 returns within 10 % of the idle level.
 
 Bounded: N <= 60; each run's load phase stops after --timeout s (default 300) whatever its
-state, then at most ~80 s wait for culling; server start-up and settling have their own bound
-(--settle-timeout, 240 s), and a watchdog kills the server and this process if a run takes
-3 minutes longer than both bounds. Only 127.0.0.1 is addressed.
+state, then waits at most cull timeout + 70 s for culling; server start-up and settling have
+their own bound (--settle-timeout, 240 s), and a watchdog kills the server and this process
+if a run takes 2 minutes longer than all that. Only 127.0.0.1 is addressed.
 
     python tests/benchmarks/load_test.py --students 10 25 50
     rotorlab bench --load 10 25
@@ -39,7 +39,11 @@ import harness  # noqa: E402
 MAX_STUDENTS = 60
 ARTIFACT = harness.ARTIFACTS / "load_test.json"
 RENDER_TARGET_S = {25: 30.0}
-CULL_INTERVAL_S, CULL_IDLE_TIMEOUT_S = 5, 30
+# Culling as `rotorlab serve` does by default (interval 60 s there, 10 s here so that the
+# recovery is seen sooner). A shorter idle timeout is not "just faster": at 30 s, every page
+# of a class of 10 lost its kernel (culled with 0 connections while the page was still
+# loading its scripts) and showed the widgets' text fallback "VBox(children=...)".
+CULL_INTERVAL_S, CULL_IDLE_TIMEOUT_S = 10, 120
 MEMORY_RECOVERY = 0.10  # within 10 % of idle
 PROBE_POLL_MS = 100  # the in-page probe checks every 100 ms (raf on 60 pages costs CPU)
 SLIDER_TIMEOUT_S = 60.0
@@ -66,10 +70,14 @@ class Student:
         self.slider: dict | None = None
         page = self.page
         page.on("pageerror", lambda e: self.page_errors.append(str(e)[:300]))
-        page.on("console", lambda m: m.type == "error" and self.console_errors.append(m.text))
+        page.on("console", self._on_console)
         page.on("requestfailed", lambda r: self.failed_requests.append(f"{r.url}: {r.failure}"))
         page.on("request", self._on_request)
         page.on("websocket", lambda ws: ws.on("close", self._on_ws_close))
+
+    def _on_console(self, message) -> None:
+        if message.type == "error":
+            self.console_errors.append(message.text)
 
     def _on_request(self, request) -> None:
         if not harness.is_local(request.url):
@@ -95,12 +103,24 @@ class Student:
             state = harness.probe_state(self.page) or {}
         except Exception as exc:  # noqa: BLE001
             return {"student": self.index, "notebook": self.notebook, "error": str(exc)[:300]}
+        if any("does not exist" in e for e in self.console_errors):
+            reason = "its kernel was gone (culled or died) when the page connected"
+        elif "(children=" in text:
+            reason = "widgets not rendered: the page shows their text fallback"
+        elif not state.get("domContentLoaded"):
+            reason = "the server never finished sending the page (notebook still executing?)"
+        elif state.get("controlsAt") is None:
+            reason = "still loading: no control shown"
+        else:
+            reason = "controls shown, figures not drawn"
         return {
             "student": self.index,
             "notebook": self.notebook,
+            "reason": reason,
             "figures_seen": state.get("figures"),
             "figures_drawn": state.get("drawn"),
             "controls_seen": state.get("controlsAt") is not None,
+            "html_complete": bool(state.get("domContentLoaded")),
             "page_error_texts": [t for t in harness.PAGE_ERROR_TEXTS if t in text],
             "text": " ".join(text.split())[:300],
             "websocket_closed": self.websocket_closed,
@@ -147,7 +167,8 @@ def idle_memory(server, samples: int = 3) -> dict:
 
 
 def run(n_students: int, timeout_s: float = 300.0, settle_timeout_s: float = 240.0,
-        apps: list[str] | None = None) -> dict:  # fmt: skip
+        apps: list[str] | None = None,
+        cull_idle_timeout: int = CULL_IDLE_TIMEOUT_S) -> dict:  # fmt: skip
     """One classroom of n_students; the result dict (see the module docstring)."""
     if not 1 <= n_students <= MAX_STUDENTS:
         raise ValueError(f"students={n_students}: must be 1..{MAX_STUDENTS}")
@@ -156,10 +177,12 @@ def run(n_students: int, timeout_s: float = 300.0, settle_timeout_s: float = 240
     log(f"N={n_students}: starting the server")
     server = harness.launch_server(harness.ARTIFACTS / f"load-test-server-{n_students}.log",
                                    cull_interval=CULL_INTERVAL_S,
-                                   cull_idle_timeout=CULL_IDLE_TIMEOUT_S,
+                                   cull_idle_timeout=cull_idle_timeout,
                                    timeout_s=settle_timeout_s)  # fmt: skip
     # culling check (<= 80 s) and shutting down come after the load phase's timeout
-    watchdog = threading.Timer(settle_timeout_s + timeout_s + 180, kill_everything, [server])
+    recovery_s = cull_idle_timeout + 4 * CULL_INTERVAL_S + 30
+    watchdog = threading.Timer(settle_timeout_s + timeout_s + recovery_s + 120, kill_everything,
+                               [server])  # fmt: skip
     watchdog.daemon = True
     watchdog.start()
     try:
@@ -175,7 +198,7 @@ def run(n_students: int, timeout_s: float = 300.0, settle_timeout_s: float = 240
                         for i in range(n_students)]  # fmt: skip
             with harness.MemorySampler(server.process.pid, 0.5, browser.pid) as sampler:
                 burst(students, server, deadline, result)
-                sliders(students, deadline, result)
+                sliders(students, result)
                 result["peak"] = {
                     "server_kernels_rss_mb": sampler.peak_rss_mb,
                     "server_kernels_pss_mb": sampler.peak_pss_mb,
@@ -187,7 +210,7 @@ def run(n_students: int, timeout_s: float = 300.0, settle_timeout_s: float = 240
                 student.context.close()
         result["server_errors"] = server.server_errors(log_mark)
         result["errors"].extend(f"server log: {line[:200]}" for line in result["server_errors"])
-        recovery(server, idle, deadline, result)
+        recovery(server, idle, recovery_s, result)
     finally:
         watchdog.cancel()
         server.stop()
@@ -204,7 +227,7 @@ def burst(students: list[Student], server, deadline: float, result: dict) -> Non
     log(f"N={len(students)}: {len(students)} navigations started")
     pending = list(students)
     while pending and time.monotonic() < deadline:
-        students[0].page.wait_for_timeout(500)  # pumps the browser events
+        students[0].page.wait_for_timeout(1000)  # pumps the events; times are in-page
         for student in pending:
             student.poll(burst_at)
         pending = [s for s in pending if s.rendered_s is None]
@@ -220,11 +243,11 @@ def burst(students: list[Student], server, deadline: float, result: dict) -> Non
         f"{result['render_s_max'] or float('nan'):.1f} s after the burst")  # fmt: skip
 
 
-def sliders(students: list[Student], deadline: float, result: dict) -> None:
+def sliders(students: list[Student], result: dict) -> None:
     ready = [s for s in students if s.rendered_s is not None]
     preferred = figure_sliders()
     pressed = [s for s in ready if press_slider(s, preferred)]
-    end = min(deadline, time.monotonic() + SLIDER_TIMEOUT_S)
+    end = time.monotonic() + SLIDER_TIMEOUT_S  # its own bound, after the load phase's
     waiting = list(pressed)
     while waiting and time.monotonic() < end:
         pressed[0].page.wait_for_timeout(200)
@@ -254,7 +277,7 @@ def collect_errors(students: list[Student], result: dict) -> None:
     errors = result["errors"]
     result["never_rendered"] = [s.describe_failure() for s in students if s.rendered_s is None]
     for failure in result["never_rendered"]:
-        shows = failure.get("page_error_texts") or failure.get("text", "")[:120]
+        shows = failure.get("reason") or failure.get("error")
         errors.append(f"student {failure['student']} ({failure['notebook']}) never rendered, "
                       f"shows: {shows}")  # fmt: skip
     for s in students:
@@ -270,11 +293,11 @@ def collect_errors(students: list[Student], result: dict) -> None:
     result["failed_requests"] = [r for s in students for r in s.failed_requests][:50]
 
 
-def recovery(server, idle: dict, deadline: float, result: dict) -> None:
-    """After the pages closed: wait for culling until memory is back near idle."""
+def recovery(server, idle: dict, wait_s: float, result: dict) -> None:
+    """After the pages closed: wait (at most wait_s) for culling to bring memory back."""
     closed_at = time.monotonic()
     limit = idle["total_rss_mb"] * (1 + MEMORY_RECOVERY)
-    end = max(deadline, closed_at + CULL_IDLE_TIMEOUT_S + 4 * CULL_INTERVAL_S + 30)
+    end = closed_at + wait_s
     snap = harness.memory_snapshot(server.process.pid)
     while time.monotonic() < end:
         snap = harness.memory_snapshot(server.process.pid)
@@ -345,6 +368,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="bound of each run's load phase (default 300 s)")  # fmt: skip
     parser.add_argument("--settle-timeout", type=float, default=240.0, metavar="S",
                         help="bound of each server's start and settling (240 s)")  # fmt: skip
+    parser.add_argument("--cull-idle-timeout", type=int, default=CULL_IDLE_TIMEOUT_S,
+                        metavar="S", help="the server's idle-kernel timeout (default "
+                        f"{CULL_IDLE_TIMEOUT_S} s, as rotorlab serve)")  # fmt: skip
     parser.add_argument("--apps", nargs="+", metavar="NAME", help="only these app notebooks")
     args = parser.parse_args(argv)
     bad = [n for n in args.students if not 1 <= n <= MAX_STUDENTS]
@@ -358,7 +384,8 @@ def main(argv: list[str] | None = None) -> int:
     report = {"machine": harness.machine_info(), "runs": []}
     for n in args.students:
         try:
-            report["runs"].append(run(n, args.timeout, args.settle_timeout, apps))
+            report["runs"].append(run(n, args.timeout, args.settle_timeout, apps,
+                                      args.cull_idle_timeout))  # fmt: skip
         except Exception as exc:  # noqa: BLE001 - report it, go on with the next size
             log(f"N={n}: {type(exc).__name__}: {exc}")
             report["runs"].append({"students": n, "errors": [f"{type(exc).__name__}: {exc}"],

@@ -93,6 +93,7 @@ SERVER_ERROR_PATTERNS = (
     r"Kernel does not exist",
     r"KernelRestarter: restarting kernel",
     r"Kernel died",
+    r"Timeout waiting for IOPub output",  # a notebook's execution stalled: its page hangs
     r"WARNING \| 40[34] ",
     r"\b50[0-9] (GET|POST)",
 )
