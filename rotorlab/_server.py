@@ -68,16 +68,18 @@ del _rotorlab_warm_up
 """
 
 WARM_UP_TIMEOUT_S = 300.0
+PAGE_CONNECT_TIMEOUT_S = 600.0  # a page still not connected after this has gone away
 
 
 class WarmKernelManager(AsyncMappingKernelManager):
     """A mapping kernel manager that keeps ``warm_kernels`` warmed kernels ready and hands
     one out for each new page, refilling the pool one kernel at a time.
 
-    Culling counts waiting in the pool as activity: a warm kernel has no connection until a
-    page's scripts have loaded, and a cull pass in those seconds would shut it down ("Kernel
-    does not exist"); touching pooled kernels on every pass leaves a handed-out kernel at
-    least cull_idle_timeout − cull_interval seconds to get its connection.
+    Culling counts waiting in the pool as activity, and so is waiting for the page: a
+    kernel handed to a page (warm or newly started) has no connection until the page's
+    scripts have loaded — minutes when a class opens pages at once — and a cull pass then
+    would shut it down ("Kernel does not exist", a page without figures). Such kernels count
+    as active until their page connects or PAGE_CONNECT_TIMEOUT_S has passed.
     """
 
     warm_kernels = Integer(2, config=True, help="warmed kernels kept ready for new pages")
@@ -86,7 +88,7 @@ class WarmKernelManager(AsyncMappingKernelManager):
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self._ready: list[str] = []  # warmed kernel ids, oldest first
-        self._handed_out: set[str] = set()
+        self._awaiting_page: dict[str, object] = {}  # kernel id -> when it was handed out
         self._filling: asyncio.Task | None = None
         self._fill_soon()
 
@@ -138,7 +140,6 @@ class WarmKernelManager(AsyncMappingKernelManager):
         while self._ready:
             kernel_id = self._ready.pop(0)
             if kernel_id in self._kernels:
-                self._handed_out.add(kernel_id)
                 return kernel_id
         return None
 
@@ -155,13 +156,14 @@ class WarmKernelManager(AsyncMappingKernelManager):
             self.log.info("rotorlab: page served by warm kernel %s", warm)
         else:
             warm = await super().start_kernel(kernel_id=kernel_id, path=path, **kwargs)
+        self._awaiting_page[warm] = utcnow()
         self._fill_soon()
         return warm
 
     async def shutdown_kernel(self, kernel_id, *args, **kwargs):
         if kernel_id in self._ready:
             self._ready.remove(kernel_id)
-        self._handed_out.discard(kernel_id)
+        self._awaiting_page.pop(kernel_id, None)
         return await super().shutdown_kernel(kernel_id, *args, **kwargs)
 
     async def cull_kernels(self):
@@ -169,6 +171,18 @@ class WarmKernelManager(AsyncMappingKernelManager):
         for kernel_id in self._ready:
             kernel = self._kernels.get(kernel_id)
             if kernel is not None:
+                kernel.last_activity = now
+        # A page's kernel has no connection until the page's scripts have loaded, which under
+        # a class's load took minutes: until its page connects (or PAGE_CONNECT_TIMEOUT_S has
+        # passed) a handed-out kernel counts as active, so culling never takes it from a page
+        # that is still loading.
+        for kernel_id, started in list(self._awaiting_page.items()):
+            kernel = self._kernels.get(kernel_id)
+            waited = (now - started).total_seconds()
+            if (kernel is None or self._kernel_connections.get(kernel_id, 0) > 0
+                    or waited > PAGE_CONNECT_TIMEOUT_S):
+                del self._awaiting_page[kernel_id]
+            else:
                 kernel.last_activity = now
         await super().cull_kernels()
 

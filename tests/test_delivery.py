@@ -174,3 +174,37 @@ def test_serve_rejects_a_silly_number_of_warm_kernels(capsys):
 def test_simulation_apps_show_their_page_first(notebook, cls):
     source = "".join(json.loads((REPO / "apps" / notebook).read_text())["cells"][0]["source"])
     assert f'{cls}(first_run="background").widget' in source
+
+
+def test_culling_spares_a_kernel_whose_page_has_not_connected_yet():
+    # under a class's load a page took minutes to connect to its kernel, and culling at the
+    # idle timeout took the kernel from the page still loading; a connected page's kernel,
+    # once idle, is culled as before
+    from datetime import timedelta
+
+    from jupyter_server._tz import utcnow
+
+    from rotorlab._server import WarmKernelManager
+
+    async def scenario():
+        km = WarmKernelManager(warm_kernels=0, cull_idle_timeout=1, cull_interval=1)
+        try:
+            kid = await km.start_kernel(kernel_name="python3", path="")
+            kernel = km.get_kernel(kid)
+            kernel.last_activity = utcnow() - timedelta(seconds=30)
+            await km.cull_kernels()
+            assert kid in km  # no page connected yet: spared
+            km._kernel_connections[kid] = 1  # the page connects ...
+            await km.cull_kernels()
+            km._kernel_connections[kid] = 0  # ... and leaves
+            kernel.last_activity = utcnow() - timedelta(seconds=30)
+            await km.cull_kernels()
+            for _ in range(100):
+                if kid not in km:
+                    break
+                await asyncio.sleep(0.1)
+            assert kid not in km
+        finally:
+            await km.shutdown_all()
+
+    asyncio.run(scenario())
