@@ -294,9 +294,9 @@ def test_an_overdamped_mode_has_a_damping_ratio_of_one_never_nan():
 
 def test_preload_no_bearing_can_have_is_refused():
     # was accepted, then load_distribution did not converge (and with 2**70 never returned)
-    with pytest.raises(ValueError, match=r"clearance=-0.000995 m: it must lie in \(−0.01·D"):
+    with pytest.raises(ValueError, match=r"clearance=-0.000995 m: it must lie in \(−0.02·D"):
         rl.bearing("6206", clearance=-0.000995)
-    strong = rl.bearing("6206", clearance=-9.9e-5)  # the heaviest preload accepted
+    strong = rl.bearing("6206", clearance=-1.99e-4)  # the heaviest preload accepted
     for load in (0.0, 1.0, 1e4):
         assert np.isfinite(rl.load_distribution(strong, load).residual)
 

@@ -20,9 +20,11 @@ MIN_DIAMETER_RATIO = 1e-3
 #: Largest groove conformity r/D (deep-groove bearings: 0.505–0.56).
 MAX_CONFORMITY = 5.0
 #: Largest preload interference −P_d as a fraction of D. At −0.01·D the preload alone
-#: presses each ball of a 6206 with 3.3 GPa of Hertz pressure, near the 4.2 GPa of the
-#: static load rating (ISO 76); real preloads are a few micrometres.
-MAX_PRELOAD = 0.01
+#: presses each ball of a 6206 with 3.3 GPa of Hertz pressure, at −0.02·D (the limit) with
+#: ~4.7 GPa (p ∝ δ^½), beyond the 4.2 GPa of the static load rating (ISO 76): no bearing in
+#: service has it. Real preloads are a few micrometres; notebook 03 goes to −0.01·D on a
+#: thin-section bearing to show the limit of a fully preloaded ring.
+MAX_PRELOAD = 0.02
 
 
 @dataclass(frozen=True)
