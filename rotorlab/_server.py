@@ -148,17 +148,17 @@ class WarmKernelManager(AsyncMappingKernelManager):
     async def start_kernel(self, *, kernel_id=None, path=None, **kwargs):
         """A warm kernel when one is ready (its environment is the server's, Voilà's
         per-request variables aside), else a new one; either way the pool is refilled."""
-        warm = None
+        taken = None
         if kernel_id is None:
-            warm = self._take_warm_kernel(kwargs.get("kernel_name"), path)
-        if warm is not None:
-            self.get_kernel(warm).last_activity = utcnow()
-            self.log.info("rotorlab: page served by warm kernel %s", warm)
+            taken = self._take_warm_kernel(kwargs.get("kernel_name"), path)
+        if taken is not None:
+            self.get_kernel(taken).last_activity = utcnow()
+            self.log.info("rotorlab: page served by warm kernel %s", taken)
         else:
-            warm = await super().start_kernel(kernel_id=kernel_id, path=path, **kwargs)
-        self._awaiting_page[warm] = utcnow()
+            taken = await super().start_kernel(kernel_id=kernel_id, path=path, **kwargs)
+        self._awaiting_page[taken] = utcnow()
         self._fill_soon()
-        return warm
+        return taken
 
     async def shutdown_kernel(self, kernel_id, *args, **kwargs):
         if kernel_id in self._ready:

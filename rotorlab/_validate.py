@@ -228,18 +228,21 @@ def finite_result(name: str, value, what: str) -> None:
                          f"it lies outside the range the model can represent")
 
 
+def _finite_entry(name: str, x: float, unit: str, positive_only: bool) -> float:
+    """The check of :func:`real_array` on one number."""
+    if not math.isfinite(x):
+        raise ValueError(f"{name} contains {x} {unit}".rstrip() + ": every entry must be finite")
+    if positive_only and x <= 0.0:
+        raise ValueError(f"{name} contains {x:.6g} {unit}".rstrip() + ": entries must be > 0")
+    return x
+
+
 def real_array(name: str, value, unit: str = "", *, positive_only: bool = False) -> np.ndarray:
     """A float array with only finite entries (optionally all > 0). Strings, booleans,
     complex numbers, None and ragged lists are refused (TypeError naming ``name``)."""
     if isinstance(value, float | int | np.floating | np.integer) and not isinstance(value, bool):
-        x = float(value)  # one number: plain floats are several times cheaper than arrays
-        if not math.isfinite(x):
-            raise ValueError(f"{name} contains {x} {unit}".rstrip()
-                             + ": every entry must be finite")
-        if positive_only and x <= 0.0:
-            raise ValueError(f"{name} contains {x:.6g} {unit}".rstrip()
-                             + ": entries must be > 0")
-        return np.array(x)
+        # one number: plain floats are several times cheaper than arrays
+        return np.array(_finite_entry(name, float(value), unit, positive_only))
     if isinstance(value, np.ndarray) and value.dtype.kind == "f":
         arr = value.astype(float, copy=False)
     else:
@@ -253,13 +256,7 @@ def real_array(name: str, value, unit: str = "", *, positive_only: bool = False)
                             + (" (of dtype " + str(raw.dtype) + ")" if raw.ndim else ""))
         arr = raw.astype(float)
     if arr.ndim == 0:
-        x = float(arr)
-        if not math.isfinite(x):
-            raise ValueError(f"{name} contains {x} {unit}".rstrip()
-                             + ": every entry must be finite")
-        if positive_only and x <= 0.0:
-            raise ValueError(f"{name} contains {x:.6g} {unit}".rstrip()
-                             + ": entries must be > 0")
+        _finite_entry(name, float(arr), unit, positive_only)
         return arr
     if not np.all(np.isfinite(arr)):
         bad = arr[~np.isfinite(arr)].ravel()[0]

@@ -103,7 +103,11 @@ def _normalise(shapes: np.ndarray, n_nodes: int) -> np.ndarray:
     trans = np.concatenate([shapes[0 : 4 * n_nodes : 4], shapes[1 : 4 * n_nodes : 4]])
     if trans.size == 0:
         return shapes
-    idx = np.argmax(np.abs(trans), axis=0)
+    # the reference entry: the first (x before y, lowest node first) within 1e-6 of the
+    # largest; a circular whirl has |u_x| = |u_y| to rounding, and a bare argmax would pick
+    # one or the other (and so the shape's phase) by the BLAS kernel's last bits
+    mag = np.abs(trans)
+    idx = np.argmax(mag >= (1.0 - 1e-6) * mag.max(axis=0), axis=0)
     ref = trans[idx, np.arange(shapes.shape[1])]
     ref = np.where(np.abs(ref) > 0, ref, 1.0)
     return shapes / ref
