@@ -8,7 +8,7 @@ With ring speeds f_i, f_o (Hz, signed, same positive sense) and γ = D cos α / 
     BPFO = Z |f_c − f_o|,  BPFI = Z |f_i − f_c|,  BSF = |f_b|
 
 These are the thesis's eqs. 3.31–3.42 with the misprints corrected (see the module
-``rotorlab.bearing`` notes and ``shared/thesis/NOTES.md``): 3.30 has d_m + D cos α, 3.33 and
+``rotorlab.bearing`` notes): 3.30 has d_m + D cos α, 3.33 and
 3.38–3.41 divide by d_m, 3.37 reads 1 − γ², and 3.42 has no factor Z.
 
 BSF is the rate at which a point on a ball meets the *same* race; a spall on a ball strikes
