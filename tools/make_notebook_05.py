@@ -456,7 +456,7 @@ for w in (0.20, 0.21, 0.22, 0.23, 0.24, 0.30):
 # 300 mm: Ip/Id = 0.685, forward 1× at [1232, 6498] rpm
 ```
 
-The second forward critical appears below 30 000 rpm at $w pprox 230$ mm. Just below
+The second forward critical appears below 30 000 rpm at $w \approx 230$ mm. Just below
 $I_p/I_d = 1$ the conical branch rises almost as fast as 1× and meets it only at a very high
 speed: at 220 mm ($I_p/I_d = 0.984$) the crossing lies beyond 30 000 rpm. As the drum grows
 longer the crossing comes down fast (18 233 rpm at 230 mm, 6498 rpm at 300 mm). The mass also

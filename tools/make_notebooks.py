@@ -182,7 +182,7 @@ than either contact on its own, so it is not a sum.
 ## 2 Where the thesis text is wrong
 
 The equations of §3.1.1.1 and the tables of §4.1.2 have misprints. rotorlab follows the
-corrected forms (see also `shared/thesis/NOTES.md`, and Hamrock & Brewe 1983, Harris &
+corrected forms (see Hamrock & Brewe 1983, Harris &
 Kotzalas).
 
 | where | as printed | correct |
