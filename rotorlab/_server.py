@@ -30,6 +30,7 @@ import html
 import json
 import os
 import sys
+from collections import OrderedDict
 from pathlib import Path
 
 # jupyter_server's event logger imports jsonschema's format checkers, and the one for IRIs
@@ -242,14 +243,86 @@ class GalleryHandler(tornado.web.RequestHandler):
                                         render_url=html.escape(self.render_url)))
 
 
+class CachedGZipContentEncoding(tornado.web.GZipContentEncoding):
+    """tornado's gzip transform that compresses each static file once per server.
+
+    A page view fetches ~100 static files (Voilà's chunks, the widget extensions, the figure
+    widget: ~3 MB of JavaScript) and tornado gzips each of them again for every request, on
+    the server's one thread: ~0.2 s of CPU per page view, which a class opening pages at
+    once pays 25 times over. A response with an ETag (tornado's static files: a hash of the
+    content, which tornado caches per path) is compressed once; later requests for the same
+    URL, ETag, modification time and length get the stored bytes. Everything else is
+    compressed as before. The store is bounded (`MAX_BYTES`; the
+    apps' static files take ~1 MB compressed); the oldest entries go first.
+    """
+
+    MAX_BYTES = 64 * 2**20
+    _store: OrderedDict[tuple, bytes] = OrderedDict()
+    _stored_bytes = 0
+
+    def __init__(self, request) -> None:
+        super().__init__(request)
+        self._uri = request.uri
+        self._key: tuple | None = None
+        self._parts: list[bytes] | None = None
+        self._served_from_store = False
+
+    def transform_first_chunk(self, status_code, headers, chunk, finishing):
+        etag = headers.get("Etag")
+        if self._gzipping and status_code == 200 and etag and "Content-Encoding" not in headers:
+            key = (self._uri, etag, headers.get("Last-Modified"), headers.get("Content-Length"))
+            stored = self._store.get(key)
+            if stored is not None:
+                self._store.move_to_end(key)
+                self._served_from_store = True
+                headers["Vary"] = (headers["Vary"] + ", Accept-Encoding" if "Vary" in headers
+                                   else "Accept-Encoding")
+                headers["Content-Encoding"] = "gzip"
+                headers["Content-Length"] = str(len(stored))
+                return status_code, headers, stored
+            self._key, self._parts = key, []
+        return super().transform_first_chunk(status_code, headers, chunk, finishing)
+
+    def transform_chunk(self, chunk: bytes, finishing: bool) -> bytes:
+        if self._served_from_store:
+            return b""  # the whole compressed body went with the first chunk
+        out = super().transform_chunk(chunk, finishing)
+        if self._parts is not None and self._gzipping:
+            self._parts.append(out)
+            if finishing:
+                self._remember(self._key, b"".join(self._parts))
+                self._parts = None
+        return out
+
+    @classmethod
+    def _remember(cls, key: tuple, body: bytes) -> None:
+        if len(body) > cls.MAX_BYTES or key in cls._store:
+            return
+        cls._store[key] = body
+        cls._stored_bytes += len(body)
+        while cls._stored_bytes > cls.MAX_BYTES:
+            _, old = cls._store.popitem(last=False)
+            cls._stored_bytes -= len(old)
+
+
 class RotorlabVoila(Voila):
-    """Voilà whose tornado application compresses its responses and serves the static
-    gallery (see the module doc and :class:`GalleryHandler`)."""
+    """Voilà whose tornado application compresses its responses (each static file once)
+    and serves the static gallery (see the module doc, :class:`CachedGZipContentEncoding`
+    and :class:`GalleryHandler`)."""
 
     def init_settings(self):
         settings = super().init_settings()
         settings["compress_response"] = True
         return settings
+
+    def listen(self):
+        # Voilà's start() builds the application and then listens; tornado reads the
+        # transforms per request, so swapping its gzip for the caching one here, before
+        # the server accepts anything, is enough.
+        self.app.transforms = [CachedGZipContentEncoding
+                               if t is tornado.web.GZipContentEncoding else t
+                               for t in self.app.transforms]
+        super().listen()
 
     def init_handlers(self):
         handlers = super().init_handlers()

@@ -15,11 +15,11 @@ static gallery) so that Ctrl-C and tests can stop it cleanly.
 from __future__ import annotations
 
 import argparse
-import filecmp
+import hashlib
 import importlib.util
 import inspect
+import json
 import os
-import shutil
 import signal
 import socket
 import subprocess
@@ -109,45 +109,34 @@ def default_numba_cache_dir() -> Path:
 
 # --------------------------------------------------------------------------- static files
 
-PLOTLY_BUNDLE_FILE = "plotly-widget.js"
-PLOTLY_BUNDLE_ENV = "ROTORLAB_PLOTLY_BUNDLE"  # read by rotorlab.ui._figure in each kernel
+# rotorlab's figure widget (js/, built into the template's static folder): plotly.js with the
+# trace types the apps draw, and the front end of plotly.py's FigureWidget protocol
+FIGURE_BUNDLE = "figure/figure-widget.js"
+FIGURE_BUNDLE_ENV = "ROTORLAB_FIGURE_BUNDLE"  # read by rotorlab.ui._figure in each kernel
 
 
-def plotly_widget_bundle() -> tuple[Path, str]:
-    """(path, version) of plotly's own FigureWidget JavaScript, found without importing
-    plotly (the console script must start fast)."""
-    from importlib.metadata import version
-
-    spec = importlib.util.find_spec("plotly")
-    if spec is None or spec.origin is None:
-        raise CliError("rotorlab serve: plotly is not installed")
-    bundle = Path(spec.origin).parent / "package_data" / "widgetbundle.js"
+def figure_bundle() -> Path:
+    """The figure widget's entry module, a static file of rotorlab's Voilà template."""
+    bundle = template_dir() / "static" / FIGURE_BUNDLE
     if not bundle.is_file():
-        raise CliError(f"rotorlab serve: plotly's widget bundle is missing ({bundle})")
-    return bundle, version("plotly")
+        raise CliError(f"rotorlab serve: the figure widget's JavaScript is missing ({bundle}); "
+                       "build it with `npm ci && npm run build` in js/")
+    return bundle
 
 
-def static_files_root() -> tuple[Path, str]:
-    """A Jupyter data folder holding ``voila/templates/rotorlab/static/plotly-widget.js``,
-    a copy of plotly's widget bundle, and that file's URL relative to the Voilà base URL.
+def figure_bundle_url() -> str:
+    """The bundle's URL relative to the Voilà base URL, with a hash of its content.
 
-    Voilà serves a template's ``static/`` files as ordinary files (ETag; a ``?v=`` query makes
-    them cacheable for good), so the ~5 MB of plotly.js cross the network once per browser
-    instead of once per figure and page view. The link lives outside the package, whose
-    folder may be read-only, and follows the installed plotly (its version is in the URL; the
-    copy is renewed when plotly's file changes).
+    Voilà serves a template's ``static/`` files as ordinary files (ETag), and a ``?v=`` query
+    makes them cacheable for good: the browser fetches plotly.js once, not once per figure
+    and page view. The hash changes whenever the bundle does (its chunks' names carry their
+    own hashes, which the entry names), so a cached copy is never stale. It is the hash Voilà
+    itself puts in a template's static URLs (tornado's: SHA-512 of the content), so that the
+    page's ``<link rel=modulepreload>`` (``resources.include_url``) and the kernels' import
+    name the same URL and the browser fetches the module once.
     """
-    bundle, plotly_version = plotly_widget_bundle()
-    root = user_cache_dir("jupyter")
-    static = root / "voila" / "templates" / TEMPLATE_NAME / "static"
-    static.mkdir(parents=True, exist_ok=True)
-    target = static / PLOTLY_BUNDLE_FILE
-    if not (target.is_file() and filecmp.cmp(bundle, target, shallow=True)):
-        # a copy, not a link: tornado serves no link that leaves the static folder
-        tmp = static / f".{PLOTLY_BUNDLE_FILE}.{os.getpid()}"
-        shutil.copy2(bundle, tmp)
-        tmp.replace(target)  # atomic: a server already running never sees half a file
-    return root, f"templates/{TEMPLATE_NAME}/static/{PLOTLY_BUNDLE_FILE}?v={plotly_version}"
+    digest = hashlib.sha512(figure_bundle().read_bytes()).hexdigest()
+    return f"templates/{TEMPLATE_NAME}/static/{FIGURE_BUNDLE}?v={digest}"
 
 
 # --------------------------------------------------------------------------- kernels
@@ -155,6 +144,11 @@ def static_files_root() -> tuple[Path, str]:
 # Imported by Voilà by name, in the server process only (jupyter_server is far too heavy to
 # import for ``rotorlab --version``).
 KERNEL_MANAGER = "rotorlab._server.WarmKernelManager"
+# The JupyterLab extensions a page loads: the widget manager (controls), anywidget (the
+# figures' front end is an anywidget module) and Voilà's own widget manager. Also in the
+# repository's jupyter_config.json, for the Voilà that Binder starts.
+EXTENSION_ALLOWLIST = ("@jupyter-widgets/jupyterlab-manager", "anywidget",
+                       "@voila-dashboards/widgets-manager8")
 DEFAULT_WARM_KERNELS = 2
 MAX_WARM_KERNELS = 16
 
@@ -183,12 +177,11 @@ def claim_port(port: int) -> int:
 
 
 def voila_environment() -> dict[str, str]:
-    """The server's environment (its kernels inherit it): the template and the static
-    plotly bundle on the Jupyter data path, the bundle's URL, numba's cache folder."""
+    """The server's environment (its kernels inherit it): the template on the Jupyter data
+    path, the figure bundle's URL, numba's cache folder."""
     env = dict(os.environ)
-    static_root, bundle_url = static_files_root()
-    jupyter_path = [str(template_root()), str(static_root)]
-    env[PLOTLY_BUNDLE_ENV] = bundle_url
+    jupyter_path = [str(template_root())]
+    env[FIGURE_BUNDLE_ENV] = figure_bundle_url()
     if env.get("JUPYTER_PATH"):
         jupyter_path.append(env["JUPYTER_PATH"])
     env["JUPYTER_PATH"] = os.pathsep.join(jupyter_path)
@@ -213,9 +206,10 @@ def voila_command(apps_dir: Path, port: int, cull_interval: int, cull_idle_timeo
         f"--WarmKernelManager.warm_kernels={warm_kernels}",
         f"--MappingKernelManager.cull_interval={cull_interval}",
         f"--MappingKernelManager.cull_idle_timeout={cull_idle_timeout}",
-        # plotly's JupyterLab extension renders static figures (4.8 MB of JavaScript): the apps
-        # show FigureWidgets only, whose JavaScript comes as a static file (rotorlab.ui._figure)
-        "--VoilaConfiguration.extension_denylist=jupyterlab-plotly",
+        # only the front-end extensions the apps use: each other one installed beside them
+        # (plotly's 4.8 MB renderer of static figures, pygments' styles, whatever a user
+        # added to the environment) would load on every page for nothing
+        "--VoilaConfiguration.extension_allowlist=" + json.dumps(list(EXTENSION_ALLOWLIST)),
     ]  # fmt: skip
 
 
@@ -305,11 +299,10 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
 
 def cmd_static_files(args: argparse.Namespace) -> int:
-    """Prepare the static files for a Voilà started otherwise (Binder: the notebook server's
-    Voilà extension) and print the Jupyter data folder and the bundle URL, one per line."""
-    root, bundle_url = static_files_root()
-    print(root)
-    print(bundle_url)
+    """For a Voilà started otherwise (Binder: the notebook server's Voilà extension): print
+    the Jupyter data folder holding the template and the figure bundle's URL, one a line."""
+    print(template_root())
+    print(figure_bundle_url())
     return 0
 
 

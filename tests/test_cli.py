@@ -90,6 +90,8 @@ def test_voila_template_ships_with_the_installed_package():
     index = (folder / "index.html.j2").read_text()
     assert "extends 'voila/templates/lab/index.html.j2'" in index
     for template in folder.iterdir():
+        if template.is_dir():  # static/: the figure widget's JavaScript (tests/test_delivery)
+            continue
         text = template.read_text()
         # the point of the template: nothing fetched from a CDN (comments may name them)
         assert 'href="http' not in text and 'src="http' not in text, template.name
@@ -99,14 +101,11 @@ def test_serve_puts_the_template_on_the_jupyter_path(monkeypatch):
     monkeypatch.setenv("JUPYTER_PATH", "/somewhere/else")
     monkeypatch.setenv("NUMBA_CACHE_DIR", "/tmp/keep-this")
     env = cli.voila_environment()
-    static_root, bundle_url = cli.static_files_root()
-    assert env["JUPYTER_PATH"].split(os.pathsep) == [str(cli.template_root()), str(static_root),
-                                                     "/somewhere/else"]
-    # plotly's widget JavaScript as a static file of the template, its version in the URL
-    bundle = static_root / "voila" / "templates" / "rotorlab" / "static" / "plotly-widget.js"
-    assert bundle.read_bytes() == cli.plotly_widget_bundle()[0].read_bytes()
-    assert env[cli.PLOTLY_BUNDLE_ENV] == bundle_url
-    assert bundle_url.startswith("templates/rotorlab/static/plotly-widget.js?v=")
+    assert env["JUPYTER_PATH"].split(os.pathsep) == [str(cli.template_root()), "/somewhere/else"]
+    # the figure widget is a static file of the template, its content's hash in the URL
+    assert env[cli.FIGURE_BUNDLE_ENV] == cli.figure_bundle_url()
+    assert env[cli.FIGURE_BUNDLE_ENV].startswith(
+        "templates/rotorlab/static/figure/figure-widget.js?v=")
     assert env["NUMBA_CACHE_DIR"] == "/tmp/keep-this"
 
 
@@ -115,7 +114,8 @@ def test_serve_command_binds_localhost_with_rotorlab_template_and_culling(tmp_pa
     assert command[:3] == [sys.executable, "-m", "rotorlab._server"]
     for flag in ("--Voila.ip=127.0.0.1", "--port=8123", "--template=rotorlab",
                  "--WarmKernelManager.warm_kernels=2",
-                 "--VoilaConfiguration.extension_denylist=jupyterlab-plotly",
+                 "--VoilaConfiguration.extension_allowlist="
+                 + json.dumps(list(cli.EXTENSION_ALLOWLIST)),
                  "--MappingKernelManager.cull_interval=7",
                  "--MappingKernelManager.cull_idle_timeout=70", "--no-browser"):  # fmt: skip
         assert flag in command

@@ -20,7 +20,7 @@ from tornado.httpserver import HTTPServer
 from tornado.testing import bind_unused_port
 
 from rotorlab import cli
-from rotorlab.ui._figure import PLOTLY_BUNDLE_ENV, loader_module
+from rotorlab.ui._figure import FIGURE_BUNDLE_ENV, loader_module
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -29,16 +29,19 @@ import json, plotly.graph_objects as go
 from rotorlab.ui._figure import FigureWidget
 fig = FigureWidget(go.Figure(go.Scatter(x=[0, 1], y=[1, 2])))
 state = fig.get_state()
-print(json.dumps({"esm": len(state["_esm"]), "has_url": "plotly-widget.js" in state["_esm"],
-                  "traces": len(state["_widget_data"]), "cls": type(fig).__module__}))
+print(json.dumps({"esm": len(state["_esm"]), "has_url": "figure-widget.js" in state["_esm"],
+                  "traces": len(state["_widget_data"]), "cls": type(fig).__module__,
+                  "figure_id": state.get("_rotorlab_figure_id")}))
 """
+
+STATIC = cli.template_dir() / "static" / "figure"
 
 
 def figure_state(env_value: str | None) -> dict:
     env = dict(os.environ)
-    env.pop(PLOTLY_BUNDLE_ENV, None)
+    env.pop(FIGURE_BUNDLE_ENV, None)
     if env_value is not None:
-        env[PLOTLY_BUNDLE_ENV] = env_value
+        env[FIGURE_BUNDLE_ENV] = env_value
     out = subprocess.run([sys.executable, "-c", FIGURE_STATE], env=env, check=True,
                          capture_output=True, text=True, timeout=120).stdout
     return json.loads(out.strip().splitlines()[-1])
@@ -46,32 +49,58 @@ def figure_state(env_value: str | None) -> dict:
 
 def test_under_rotorlab_serve_a_figure_sends_a_loader_not_plotly_js():
     # the variable rotorlab serve sets for its kernels: the widget's JavaScript is a few
-    # hundred bytes that import plotly.js by URL (the stock widget inlines ~5 MB)
-    _, bundle_url = cli.static_files_root()
-    light = figure_state(bundle_url)
+    # hundred bytes that import rotorlab's figure front end by URL (plotly's inlines ~5 MB)
+    light = figure_state(cli.figure_bundle_url())
     assert light["esm"] < 1000 and light["has_url"]
     assert light["traces"] == 1  # the figure itself still travels whole at construction
+    assert len(light["figure_id"]) == 32  # the key of the front end's per-figure state
     stock = figure_state(None)
     assert stock["esm"] > 1_000_000 and stock["cls"].startswith("plotly")
 
 
 def test_loader_imports_the_bundle_relative_to_the_voila_base_url():
-    js = loader_module("templates/rotorlab/static/plotly-widget.js?v=7")
+    js = loader_module("templates/rotorlab/static/figure/figure-widget.js?v=7")
     assert "document.body.dataset.baseUrl" in js
-    assert '"templates/rotorlab/static/plotly-widget.js?v=7"' in js
+    assert '"templates/rotorlab/static/figure/figure-widget.js?v=7"' in js
     assert "export default" in js and "http" not in js.replace("window.location.href", "")
 
 
-def test_static_bundle_is_plotlys_own_file_and_renewed_when_it_changes(tmp_path, monkeypatch):
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    root, url = cli.static_files_root()
-    served = root / "voila" / "templates" / "rotorlab" / "static" / cli.PLOTLY_BUNDLE_FILE
-    bundle, version = cli.plotly_widget_bundle()
-    assert served.read_bytes() == bundle.read_bytes() and not served.is_symlink()
-    assert url.endswith(f"?v={version}")
-    served.write_text("stale")
-    cli.static_files_root()
-    assert served.read_bytes() == bundle.read_bytes()
+def test_bundle_url_is_voilas_own_versioned_static_url(monkeypatch):
+    # the page preloads the module by the URL Voilà makes (resources.include_url), the
+    # figures import it by the URL rotorlab serve gives the kernels: one URL, one fetch
+    from voila.utils import make_url
+
+    monkeypatch.setenv("JUPYTER_PATH", str(cli.template_root()))
+    assert make_url("rotorlab", "/", "static/" + cli.FIGURE_BUNDLE) == (
+        "/voila/" + cli.figure_bundle_url())
+
+
+def test_bundle_is_built_from_the_plotly_js_that_plotly_py_ships():
+    # js/package.json pins plotly.js; plotly.py's figures follow its own plotly.js's schema.
+    # After an upgrade of plotly, rebuild the bundle (npm ci && npm run build in js/).
+    import plotly
+
+    shipped = Path(plotly.__file__).parent / "package_data" / "plotly.min.js"
+    header = shipped.read_text(encoding="utf-8", errors="replace")[:200]
+    version = header.split("plotly.js v", 1)[1].split()[0]
+    assert (STATIC / "VERSION").read_text().split() == ["plotly.js", version]
+    pinned = json.loads((REPO / "js" / "package.json").read_text())["devDependencies"]
+    assert pinned["plotly.js"] == version
+
+
+def test_page_preloads_the_entry_and_the_chunks_it_imports():
+    preload = (cli.template_dir() / "figure_preload.html.j2").read_text()
+    entry = (STATIC / "figure-widget.js").read_text()
+    chunks = sorted(p.name for p in STATIC.glob("chunk-*.js"))
+    assert chunks and all(f'"./{name}"' in entry for name in chunks)
+    assert "include_url('static/figure/figure-widget.js')" in preload
+    for name in chunks:
+        assert f"static/figure/{name}" in preload
+    # the 3-D scatter is fetched by a figure that has one, not preloaded
+    three_d = [p.name for p in STATIC.glob("three-d-*.js")]
+    assert len(three_d) == 1 and three_d[0] not in preload and three_d[0] in entry
+    index = (cli.template_dir() / "index.html.j2").read_text()
+    assert "{% include 'figure_preload.html.j2' %}" in index
 
 
 async def _get(app: tornado.web.Application, path: str, **headers):
@@ -115,7 +144,7 @@ def test_server_compresses_javascript():
     from rotorlab._server import RotorlabVoila
 
     assert "init_settings" in RotorlabVoila.__dict__
-    bundle, _ = cli.plotly_widget_bundle()
+    bundle = cli.figure_bundle()
 
     class Bundle(tornado.web.RequestHandler):
         def get(self):
@@ -125,7 +154,46 @@ def test_server_compresses_javascript():
     app = tornado.web.Application([("/b.js", Bundle)], compress_response=True)
     response = asyncio.run(_get(app, "/b.js", **{"Accept-Encoding": "gzip"}))
     assert response.headers.get("Content-Encoding") == "gzip"
-    assert len(response.body) < 0.4 * bundle.stat().st_size  # plotly.js: ~5 MB -> ~1.5 MB
+    assert len(response.body) < 0.45 * bundle.stat().st_size  # minified JS: ~0.35
+
+
+def test_static_files_are_compressed_once_and_served_whole(tmp_path):
+    import gzip
+
+    from rotorlab._server import CachedGZipContentEncoding
+
+    # larger than tornado's 64 kB read chunk, so the file streams in several chunks
+    payload = (b"function f(x) { return x * 2; }\n" * 8000)
+    (tmp_path / "a.js").write_bytes(payload)
+    (tmp_path / "b.js").write_bytes(payload[:5000])
+    CachedGZipContentEncoding._store.clear()
+    CachedGZipContentEncoding._stored_bytes = 0
+    app = tornado.web.Application([(r"/s/(.*)", tornado.web.StaticFileHandler,
+                                    {"path": str(tmp_path)})])
+    app.transforms = [CachedGZipContentEncoding]
+    gz = {"Accept-Encoding": "gzip"}
+
+    async def scenario():
+        first = await _get(app, "/s/a.js", **gz)
+        assert len(CachedGZipContentEncoding._store) == 1
+        again = await _get(app, "/s/a.js", **gz)
+        plain = await _get(app, "/s/a.js")
+        small = await _get(app, "/s/b.js?v=1", **gz)
+        return first, again, plain, small
+
+    first, again, plain, small = asyncio.run(scenario())
+    for response in (first, again):
+        assert response.code == 200 and response.headers["Content-Encoding"] == "gzip"
+        assert gzip.decompress(response.body) == payload
+    assert again.body == first.body  # from the store: the same bytes
+    assert plain.body == payload and "Content-Encoding" not in plain.headers
+    assert gzip.decompress(small.body) == payload[:5000]
+    assert len(CachedGZipContentEncoding._store) == 2  # keyed by URL, ETag, time, length
+    # a changed file (tornado keeps its first ETag per path; its length and time change) is
+    # compressed anew, never served as the stale bytes
+    (tmp_path / "a.js").write_bytes(payload[::-1] + b"//")
+    changed = asyncio.run(_get(app, "/s/a.js", **gz))
+    assert gzip.decompress(changed.body) == payload[::-1] + b"//"
 
 
 def test_warm_kernel_manager_hands_out_warmed_kernels_and_refills():

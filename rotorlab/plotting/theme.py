@@ -33,8 +33,14 @@ def apply_theme(fig: go.Figure, *, height: int | None = None, title: str | None 
         fig.update_layout(height=height)
     if title is not None:
         fig.update_layout(title=dict(text=title, x=0.0, xanchor="left"))
-    fig.update_xaxes(showline=True, linecolor="#888", gridcolor=COLORS["grid"], zeroline=False)
-    fig.update_yaxes(showline=True, linecolor="#888", gridcolor=COLORS["grid"], zeroline=False)
+    # Fixed tick angles and labels allowed past the plot's edge spare plotly.js measuring
+    # every tick label's box on every redraw (auto-angling, overflow hiding): a third of a
+    # slider step's drawing time in the apps, for labels the margins already keep inside.
+    ticks = dict(tickangle=0, ticklabeloverflow="allow")
+    fig.update_xaxes(showline=True, linecolor="#888", gridcolor=COLORS["grid"], zeroline=False,
+                     **ticks)
+    fig.update_yaxes(showline=True, linecolor="#888", gridcolor=COLORS["grid"], zeroline=False,
+                     **ticks)
     return fig
 
 

@@ -1,32 +1,43 @@
 """The figure widget every app uses: plotly's FigureWidget, light on the wire under Voilà.
 
-plotly's FigureWidget is an anywidget whose JavaScript (~5 MB, plotly.js inside) travels in
-every figure's widget message: a page with four figures pulled 20 MB per view, and the
-browser can never cache a widget message. When the server says where it serves that same
-JavaScript as a static, cacheable file (``rotorlab serve`` sets ``ROTORLAB_PLOTLY_BUNDLE`` for
-its kernels), each figure sends instead a few hundred bytes of loader that imports the file
-by URL: the browser fetches it once, keeps it in its cache, and a page shares one copy among
-its figures. Without the variable (JupyterLab, a plain notebook server) this is plotly's
-FigureWidget unchanged. Python-side behaviour — ``batch_update``, trace and layout updates,
-deltas sent as restyle/relayout messages — is plotly's own either way.
+plotly's FigureWidget is an anywidget whose JavaScript (~5 MB, all of plotly.js inside)
+travels in every figure's widget message: a page with four figures pulled 20 MB per view,
+and the browser can never cache a widget message. Under ``rotorlab serve`` (which sets
+``ROTORLAB_FIGURE_BUNDLE`` for its kernels; binder/start does the same) each figure sends
+instead a few hundred bytes of loader that imports rotorlab's own front end by URL, a static
+file of the Voilà template (built from ``js/``): plotly.js with only the trace types the apps
+draw (1.3 MB, ~0.4 MB gzipped; the 3-D scatter is a chunk of its own, fetched only by a figure
+that has one), fetched once per browser and shared by all figures of a page.
+
+The Python side is plotly's FigureWidget unchanged — ``batch_update``, trace and layout
+updates sent as restyle/relayout/update messages. The front end applies those with plotly.js
+and, unlike plotly's own, sends nothing back (no layout and trace deltas after each edit, no
+zoom or click events): the apps read none of it, and each delta cost the kernel a round
+trip after every slider step. So ``on_edits_completed`` callbacks never run, and a figure's
+Python-side layout does not learn the ranges plotly.js computed.
+
+Without the variable (JupyterLab, a plain notebook server, tests) this is plotly's own
+FigureWidget with its own front end.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import uuid
 
 import plotly.graph_objects as go
+import traitlets
 
 #: Environment variable naming the bundle's URL relative to the Voilà base URL
 #: (``<body data-base-url>``, e.g. ``/voila/``); set by ``rotorlab serve`` and binder/start.
-PLOTLY_BUNDLE_ENV = "ROTORLAB_PLOTLY_BUNDLE"
+FIGURE_BUNDLE_ENV = "ROTORLAB_FIGURE_BUNDLE"
 
 _LOADER = """\
-// rotorlab: plotly's widget JavaScript from the server, as a cacheable file
+// rotorlab: the figure's front end from the server, as a cacheable file
 const base = document.body.dataset.baseUrl || "/voila/";
-const plotlyWidget = await import(new URL(base + %s, window.location.href).href);
-export default plotlyWidget.default;
+const figureWidget = await import(new URL(base + %s, window.location.href).href);
+export default figureWidget.default;
 """
 
 
@@ -36,14 +47,21 @@ def loader_module(bundle_path: str) -> str:
     return _LOADER % json.dumps(bundle_path)
 
 
-_BUNDLE_PATH = os.environ.get(PLOTLY_BUNDLE_ENV, "").strip()
+_BUNDLE_PATH = os.environ.get(FIGURE_BUNDLE_ENV, "").strip()
 
 if _BUNDLE_PATH:
 
     class FigureWidget(go.FigureWidget):
-        """plotly's FigureWidget whose JavaScript is loaded by URL (see the module doc)."""
+        """plotly's FigureWidget with rotorlab's light front end (see the module doc)."""
 
         _esm = loader_module(_BUNDLE_PATH)
+        # the front end keeps one state per figure for its views (anywidget gives each view
+        # its own proxy of the model, so the model object cannot be the key)
+        _rotorlab_figure_id = traitlets.Unicode().tag(sync=True)
+
+        @traitlets.default("_rotorlab_figure_id")
+        def _new_figure_id(self) -> str:
+            return uuid.uuid4().hex
 
 else:
     FigureWidget = go.FigureWidget
