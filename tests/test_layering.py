@@ -75,3 +75,23 @@ def test_import_is_light_and_has_no_side_effects(tmp_path):
     lines = out.stdout.split("\n")
     assert lines[1] == "[]", f"import rotorlab loaded {lines[1]}"
     assert not list(tmp_path.iterdir()), "import rotorlab wrote files into the working folder"
+
+
+CLOSED_FORM_APPS = ("HertzContactApp", "BearingKinematicsApp", "JeffcottApp",
+                    "LoadDistributionApp", "GyroscopicApp", "SupportModelsApp")
+
+
+def test_closed_form_apps_leave_numba_and_the_signal_layer_unimported(tmp_path):
+    # Every page view is a kernel (~200 MB, a few of them warm and waiting): the apps that
+    # draw closed-form results must not load what only the simulation apps need — numba
+    # (~70 MB) and the signal layer with scipy.signal (~26 MB, 0.5 s); rotorlab.ui and
+    # rotorlab.plotting import their modules on first use for this.
+    code = (
+        "import sys; from rotorlab import ui; "
+        f"[getattr(ui, name)() for name in {CLOSED_FORM_APPS!r}]; "
+        "print(sorted(m for m in ('numba', 'scipy.signal', 'rotorlab.signal', 'rotorlab.sim') "
+        "if m in sys.modules))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=tmp_path, check=True)
+    assert out.stdout.strip().splitlines()[-1] == "[]"

@@ -1,46 +1,52 @@
 """Pure plotly figure builders: ``fn(result, *, fig=None) -> go.Figure``.
 
 Passing the figure a builder made before (for instance a ``go.FigureWidget``) updates its
-traces in place, which is what the apps do inside ``fig.batch_update()``."""
+traces in place, which is what the apps do inside ``fig.batch_update()``.
 
-from .hertz import approximation_error_figure, hertz_figure
-from .jeffcott import jeffcott_response_figure, orbit_figure, orbit_marker
-from .kinematics import bearing_schematic, defect_lines_figure
-from .load import load_distribution_figure, stiffness_figure, varying_compliance_figure
-from .rig import mark_torsion, support_models_figure
-from .rotor import campbell_figure, mode_shape_2d_figure, mode_shape_figure
-from .runup import (
-    order_cut_figure,
-    order_map_figure,
-    runup_spectra_figure,
-    stft_campbell_figure,
-)
-from .spectra import amplitude_spectrum_figure, envelope_spectrum_figure, time_signal_figure
-from .theme import COLORS, apply_theme
+The builders are imported on first use (``from rotorlab.plotting import hertz_figure``
+imports the Hertz figures only): the spectra and run-up figures bring the signal layer and
+scipy.signal (~26 MB and 0.5 s per kernel), which the closed-form apps never draw.
+"""
 
-__all__ = [
-    "COLORS",
-    "amplitude_spectrum_figure",
-    "apply_theme",
-    "approximation_error_figure",
-    "bearing_schematic",
-    "campbell_figure",
-    "defect_lines_figure",
-    "envelope_spectrum_figure",
-    "hertz_figure",
-    "jeffcott_response_figure",
-    "load_distribution_figure",
-    "mark_torsion",
-    "mode_shape_2d_figure",
-    "mode_shape_figure",
-    "orbit_figure",
-    "orbit_marker",
-    "order_cut_figure",
-    "order_map_figure",
-    "runup_spectra_figure",
-    "stft_campbell_figure",
-    "stiffness_figure",
-    "support_models_figure",
-    "time_signal_figure",
-    "varying_compliance_figure",
-]
+import importlib
+
+_BUILDERS = {
+    "COLORS": "theme",
+    "amplitude_spectrum_figure": "spectra",
+    "apply_theme": "theme",
+    "approximation_error_figure": "hertz",
+    "bearing_schematic": "kinematics",
+    "campbell_figure": "rotor",
+    "defect_lines_figure": "kinematics",
+    "envelope_spectrum_figure": "spectra",
+    "hertz_figure": "hertz",
+    "jeffcott_response_figure": "jeffcott",
+    "load_distribution_figure": "load",
+    "mark_torsion": "rig",
+    "mode_shape_2d_figure": "rotor",
+    "mode_shape_figure": "rotor",
+    "orbit_figure": "jeffcott",
+    "orbit_marker": "jeffcott",
+    "order_cut_figure": "runup",
+    "order_map_figure": "runup",
+    "runup_spectra_figure": "runup",
+    "stft_campbell_figure": "runup",
+    "stiffness_figure": "load",
+    "support_models_figure": "rig",
+    "time_signal_figure": "spectra",
+    "varying_compliance_figure": "load",
+}
+
+__all__ = sorted(_BUILDERS)
+
+
+def __getattr__(name: str):
+    if name in _BUILDERS:
+        builder = getattr(importlib.import_module(f".{_BUILDERS[name]}", __name__), name)
+        globals()[name] = builder
+        return builder
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_BUILDERS))
