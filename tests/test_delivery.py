@@ -276,3 +276,24 @@ def test_culling_spares_a_kernel_whose_page_has_not_connected_yet():
             await km.shutdown_all()
 
     asyncio.run(scenario())
+
+
+EDITED_STATE = """
+import json, numpy as np, plotly.graph_objects as go
+from rotorlab.ui._figure import FigureWidget
+fig = FigureWidget(go.Figure(go.Scatter(y=[1.0, 2.0]), layout=dict(title=dict(text="built"))))
+fig.data[0].y = np.array([5.0, 6.0])
+fig.layout.title.text = "edited"
+state = fig.get_state()
+print(json.dumps({"y": np.frombuffer(state["_widget_data"][0]["y"]["buffer"]).tolist(),
+                  "title": state["_widget_layout"]["title"]["text"]}))
+"""
+
+
+def test_a_page_that_connects_after_edits_gets_the_edited_figure():
+    # under Voilà the notebook runs before any page connects: the state a page asks for
+    # must be the figure as it is now, not as it was built (plotly's own keeps the latter)
+    env = dict(os.environ, **{FIGURE_BUNDLE_ENV: cli.figure_bundle_url()})
+    out = subprocess.run([sys.executable, "-c", EDITED_STATE], env=env, check=True,
+                         capture_output=True, text=True, timeout=120).stdout
+    assert json.loads(out.strip().splitlines()[-1]) == {"y": [5.0, 6.0], "title": "edited"}

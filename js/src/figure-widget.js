@@ -104,6 +104,17 @@ function showError(el, error) {
   console.error("rotorlab figure:", error);
 }
 
+// Resolves in a new task: the browser may paint what the previous edits drew in between,
+// so that the first figure of a slider step shows while the page's other figures are still
+// being redrawn (a MessageChannel task, not setTimeout, which may wait 4 ms).
+function nextTask() {
+  return new Promise((resolve) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => resolve();
+    channel.port2.postMessage(null);
+  });
+}
+
 function clone(value) {
   return typeof structuredClone === "function" ? structuredClone(value) : JSON.parse(JSON.stringify(value));
 }
@@ -141,6 +152,7 @@ function render({ model, el }) {
     enqueue(step) {
       queue = queue
         .then(async () => {
+          await nextTask();
           const started = performance.now();
           await step(gd);
           STATS.edits.push([started, performance.now() - started]);

@@ -69,5 +69,25 @@ if _BUNDLE_PATH:
         def _new_figure_id(self) -> str:
             return uuid.uuid4().hex
 
+        def get_state(self, key=None, drop_defaults=False):
+            """The widget's state, with the figure as it is now.
+
+            plotly keeps ``_widget_data`` and ``_widget_layout`` as the figure was when
+            built (or last displayed by itself) and sends later edits as messages. Under
+            Voilà the notebook has run before any page connected, so those messages
+            reached nobody, and a page asking for the state would draw the figure as it was
+            built: an app that draws its figures and then redraws them for its controls'
+            values showed stale figures. The state a page asks for is the current one.
+            """
+            state = super().get_state(key, drop_defaults)
+            if getattr(self, "_layout_obj", None) is None:  # still being built by plotly
+                return state
+            for name, current in (("_widget_data", self._data),
+                                  ("_widget_layout", self._layout_obj._props)):
+                if name in state:
+                    to_json = self.trait_metadata(name, "to_json", self._trait_to_json)
+                    state[name] = to_json(current, self)
+            return state
+
 else:
     FigureWidget = go.FigureWidget

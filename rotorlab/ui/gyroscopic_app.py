@@ -177,19 +177,36 @@ class GyroscopicApp(App):
     def _compute_rotor(self):
         """Everything that depends on the rotor and the speed range; raises on bad input
         before anything is stored, so the last valid state stays."""
+        self._set_rotor(*self._new_rotor())
+        self._compute_campbell()
+
+    def _new_rotor(self):
+        """(rotor, orders, cache) for the controls, validated; nothing is stored."""
         orders = parse_orders(self.orders.value)
         overhang, diameter, width = self._geometry()
         rotor = overhung_rotor(overhang, diameter, width, float(self.stiffness.value))
-        speeds = self._speeds()
-        t0 = time.perf_counter()
-        result = campbell(rotor, speeds, N_MODES, orders=orders)
-        elapsed = time.perf_counter() - t0
-        key = (overhang, diameter, width, speeds[-1])
+        key = (overhang, diameter, width)
         cache = self._cache
         if cache.get("key") != key:  # what does not depend on the bearings
             disc = rotor.discs[0]
-            ref = closed_form(overhang, disc)
-            roots = [ref.frequencies(s) for s in speeds]
+            cache = dict(key=key, closed_form=closed_form(overhang, disc),
+                         cantilever=cantilever_fe(overhang, disc),
+                         rigid=overhung_rotor(overhang, diameter, width, rigid_bearings=True))
+        return rotor, orders, cache
+
+    def _set_rotor(self, rotor, orders, cache):
+        self._cache, self.rotor, self.orders_used = cache, rotor, orders
+
+    def _compute_campbell(self):
+        """The Campbell diagram of the stored rotor, with the closed form beside it."""
+        speeds = self._speeds()
+        t0 = time.perf_counter()
+        result = campbell(self.rotor, speeds, N_MODES, orders=self.orders_used)
+        elapsed = time.perf_counter() - t0
+        cache = self._cache
+        if cache.get("reference_speeds") is None or not np.array_equal(
+                cache["reference_speeds"], speeds):
+            roots = [cache["closed_form"].frequencies(s) for s in speeds]
             k = 2  # the quartic has two forward and two backward roots
 
             def column(i):
@@ -198,12 +215,10 @@ class GyroscopicApp(App):
                     out[j, : min(k, r[i].size)] = r[i][:k] / (2.0 * math.pi)
                 return out
 
-            cache = dict(key=key, closed_form=ref,
-                         reference=dict(name="closed form (cantilever)",
-                                        forward_hz=column(0), backward_hz=column(1)),
-                         cantilever=cantilever_fe(overhang, disc),
-                         rigid=overhung_rotor(overhang, diameter, width, rigid_bearings=True))
-        self._cache, self.rotor, self.result, self.orders_used = cache, rotor, result, orders
+            cache["reference"] = dict(name="closed form (cantilever)",
+                                      forward_hz=column(0), backward_hz=column(1))
+            cache["reference_speeds"] = speeds
+        self.result = result
         self.campbell_seconds = elapsed
 
     def _mode_index(self) -> int:
@@ -250,17 +265,22 @@ class GyroscopicApp(App):
         self._guarded(self._update_mode)
 
     def _update_rotor(self):
+        # The mode shapes first: they need one modal solution (the Campbell diagram ~80), so
+        # they redraw while the kernel computes the diagram, and a slider step shows at
+        # once. The rotor is validated before anything is stored or drawn.
         with single_threaded_blas():
-            self._compute_rotor()
+            self._set_rotor(*self._new_rotor())
             self._loading = True
             try:  # the mode-shape speed follows the speed range
                 self.mode_rpm.max = self.max_rpm.value
             finally:
                 self._loading = False
             self._compute_mode()
+        self._draw_mode()
+        with single_threaded_blas():
+            self._compute_campbell()
         with self.campbell_figure.batch_update():
             self._campbell_fig(fig=self.campbell_figure)
-        self._draw_mode()
         self._render_text()
 
     def _update_mode(self):
@@ -274,11 +294,12 @@ class GyroscopicApp(App):
         self._render_text()
 
     def _draw_mode(self):
+        # the 2-D view first: the browser redraws it in half the time of the 3-D one
         i = self._mode_index()
-        with self.mode_figure.batch_update():
-            mode_shape_figure(self.modal_result, i, fig=self.mode_figure)
         with self.mode_2d_figure.batch_update():
             mode_shape_2d_figure(self.modal_result, i, fig=self.mode_2d_figure)
+        with self.mode_figure.batch_update():
+            mode_shape_figure(self.modal_result, i, fig=self.mode_figure)
 
     # --- text ----------------------------------------------------------------------------
     def _render_text(self):
