@@ -10,78 +10,121 @@ Conventions
 * Models are frozen dataclasses validated on construction; analyses are functions returning
   result objects that never plot.
 
-Importing rotorlab is cheap: it loads numpy, scipy.special and the bearing layer, nothing of
-plotly, ipywidgets or numba.
+Importing rotorlab is free: each name below loads its layer on first use (``rotorlab.campbell``
+the linear layer with numpy and scipy; ``rotorlab.simulate_bearing`` numba), and nothing of
+plotly or ipywidgets comes with the core.
 """
 
-from . import units
-from .bearing import (
-    BallBearing,
-    ball_stiffness,
-    bearing,
-    bearing_source,
-    bearing_stiffness,
-    catalogue,
-    effective_modulus,
-    hertz_contact,
-    load_distribution,
-    point_contact,
-    series_stiffness,
-    varying_compliance,
-)
-from .bearing.kinematics import (
-    BearingFrequencies,
-    bearing_frequencies,
-    defect_lines,
-    kinematic_state,
-)
-from .linear import (
-    campbell,
-    frf,
-    linearise_ball_bearings,
-    modal,
-    static_deflection,
-    torsional_modes,
-    unbalance_response,
-)
-from .materials import AISI_52100, STEEL, Material
-from .rotor import (
-    SHAFT_STEEL,
-    BallBearingSupport,
-    Belt,
-    Disc,
-    Housing,
-    JeffcottRotor,
-    Joint,
-    LinearBearing,
-    OverhungDisc,
-    PointMass,
-    Rotor,
-    ShaftSection,
-    TorsionalModel,
-    Unbalance,
-)
-from .units import hz_to_rad_s, mm, rad_s_to_hz, rpm, to_mm, to_rpm
+import importlib
+import sys
+import types
 
 __version__ = "0.1.0"
 
-# Layers that pull in numba (the time simulation) or are used less often load on first use,
-# so ``import rotorlab`` stays light: rl.sim, rl.signal, rl.examples, rl.simulate_bearing, ...
-_LAZY_MODULES = ("sim", "signal", "examples", "plotting", "ui")
-_LAZY_NAMES = {name: "sim" for name in ("simulate_bearing", "simulate_rotor", "Spall",
-                                        "Waviness", "HousingModel", "SpeedProfile", "runup",
-                                        "constant_speed")}
+# Every public name is imported from its layer on first use (PEP 562), so that
+# ``import rotorlab`` costs nothing: the console script and the app server are modules of
+# this package and import it first (eagerly it took ~0.9 s, numpy and scipy included, before
+# ``rotorlab serve`` could even start the server); a kernel loads only the layers it uses.
+_NAMES = {
+    # bearing (``bearing`` itself: see _Rotorlab)
+    "BallBearing": "bearing",
+    "ball_stiffness": "bearing",
+    "bearing_source": "bearing",
+    "bearing_stiffness": "bearing",
+    "catalogue": "bearing",
+    "effective_modulus": "bearing",
+    "hertz_contact": "bearing",
+    "load_distribution": "bearing",
+    "point_contact": "bearing",
+    "series_stiffness": "bearing",
+    "varying_compliance": "bearing",
+    # bearing.kinematics
+    "BearingFrequencies": "bearing.kinematics",
+    "bearing_frequencies": "bearing.kinematics",
+    "defect_lines": "bearing.kinematics",
+    "kinematic_state": "bearing.kinematics",
+    # linear
+    "campbell": "linear",
+    "frf": "linear",
+    "linearise_ball_bearings": "linear",
+    "modal": "linear",
+    "static_deflection": "linear",
+    "torsional_modes": "linear",
+    "unbalance_response": "linear",
+    # materials
+    "AISI_52100": "materials",
+    "STEEL": "materials",
+    "Material": "materials",
+    # rotor
+    "SHAFT_STEEL": "rotor",
+    "BallBearingSupport": "rotor",
+    "Belt": "rotor",
+    "Disc": "rotor",
+    "Housing": "rotor",
+    "JeffcottRotor": "rotor",
+    "Joint": "rotor",
+    "LinearBearing": "rotor",
+    "OverhungDisc": "rotor",
+    "PointMass": "rotor",
+    "Rotor": "rotor",
+    "ShaftSection": "rotor",
+    "TorsionalModel": "rotor",
+    "Unbalance": "rotor",
+    # units
+    "hz_to_rad_s": "units",
+    "mm": "units",
+    "rad_s_to_hz": "units",
+    "rpm": "units",
+    "to_mm": "units",
+    "to_rpm": "units",
+}
+_SUBMODULES = ("units", "materials", "bearing", "rotor", "linear", "sim", "signal", "examples",
+               "plotting", "ui")
+_SIM_NAMES = {name: ("constant" if name == "constant_speed" else name)
+              for name in ("simulate_bearing", "simulate_rotor", "Spall", "Waviness",
+                           "HousingModel", "SpeedProfile", "runup", "constant_speed")}
 
 
 def __getattr__(name):
-    import importlib
+    if name in _SUBMODULES:
+        value = importlib.import_module(f".{name}", __name__)
+    elif name in _NAMES:
+        value = getattr(importlib.import_module(f".{_NAMES[name]}", __name__), name)
+    elif name in _SIM_NAMES:
+        value = getattr(importlib.import_module(".sim", __name__), _SIM_NAMES[name])
+    else:
+        raise AttributeError(f"module 'rotorlab' has no attribute {name!r}")
+    globals()[name] = value
+    return value
 
-    if name in _LAZY_MODULES:
-        return importlib.import_module(f".{name}", __name__)
-    if name in _LAZY_NAMES:
-        module = importlib.import_module(f".{_LAZY_NAMES[name]}", __name__)
-        return getattr(module, "constant" if name == "constant_speed" else name)
-    raise AttributeError(f"module 'rotorlab' has no attribute {name!r}")
+
+def __dir__():
+    return sorted(set(globals()) | set(_NAMES) | set(_SUBMODULES) | set(_SIM_NAMES))
+
+
+class _Rotorlab(types.ModuleType):
+    """The package's module type, for one name that is both a function and a subpackage.
+
+    ``rotorlab.bearing("6206")`` is the catalogue function, as it always was; the import
+    system, when it first imports the subpackage ``rotorlab.bearing``, records the subpackage
+    as the package's attribute of that name. A property on the module's type wins over that
+    (the subpackage stays in ``sys.modules``, where ``from rotorlab.bearing import ...`` finds
+    it).
+    """
+
+    @property
+    def bearing(self):
+        from .bearing import bearing
+
+        return bearing
+
+    @bearing.setter
+    def bearing(self, _subpackage):
+        pass
+
+
+sys.modules[__name__].__class__ = _Rotorlab
+
 
 __all__ = [
     "AISI_52100",

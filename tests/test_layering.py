@@ -95,3 +95,20 @@ def test_closed_form_apps_leave_numba_and_the_signal_layer_unimported(tmp_path):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          cwd=tmp_path, check=True)
     assert out.stdout.strip().splitlines()[-1] == "[]"
+
+
+def test_import_rotorlab_loads_no_layer_until_a_name_is_used(tmp_path):
+    # the console script and the app server are modules of the package: `rotorlab serve`
+    # waited ~0.9 s for numpy and scipy before it could start the server
+    code = (
+        "import sys, rotorlab; print(sorted(m for m in ('numpy', 'scipy', 'rotorlab.bearing') "
+        "if m in sys.modules)); import rotorlab.bearing.kinematics; "
+        "print(callable(rotorlab.bearing), rotorlab.bearing('6206').label()); "
+        "print(rotorlab.campbell.__module__, rotorlab.simulate_bearing.__name__)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=tmp_path, check=True).stdout.splitlines()
+    assert out[0] == "[]"
+    # `rotorlab.bearing` stays the catalogue function once the subpackage is imported
+    assert out[1] == "True 6206"
+    assert out[2] == "rotorlab.linear.campbell simulate_bearing"

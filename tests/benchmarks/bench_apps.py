@@ -13,7 +13,10 @@ on the wire and slider latency are there) against servers it starts itself:
 (d) first-view and repeat-view bytes per app (repeat: a new tab in the same profile);
 (e) slider latency per app (keydown to the first frame showing a redrawn figure);
 (f) the idle server after every page is closed and culled: CPU over 10 s, memory of the
-    server and its kernels (/proc).
+    server and its kernels (/proc);
+(g) first launch ever: a fresh server with an empty numba cache, the run-up app opened at
+    10 s in a fresh profile: when its controls and its "preparing the simulation" note show,
+    and when its figures do (numba compiles the simulation kernels meanwhile).
 
 Rows use an in-run baseline (a static file of the same server) where a time is compared;
 the targets are the issue's absolute ones, in words. Everything measured also goes to
@@ -29,6 +32,7 @@ import argparse
 import os
 import statistics
 import sys
+import tempfile
 import threading
 import time
 import traceback
@@ -46,6 +50,8 @@ AT_START_MEDIAN_S, AT_START_WORST_S = 3.0, 5.0
 SETTLED_MEDIAN_S = 2.0
 FIRST_VIEW_MB, REPEAT_VIEW_MB = 8.0, 1.5
 GALLERY_MAX_RESPONSE_BYTES = 1_000_000
+EMPTY_CACHE_APP = "runup_order_tracking.ipynb"
+EMPTY_CACHE_CONTROLS_S, EMPTY_CACHE_USABLE_S = 3.0, 15.0
 SLIDER_TARGET_S = {
     "hertz_contact.ipynb": 0.100,
     "bearing_kinematics.ipynb": 0.100,
@@ -197,6 +203,70 @@ def open_at_start(browser, notebook: str, index: int) -> dict:
         server.stop()
 
 
+# --------------------------------------------------------------------------- (g) cold cache
+
+
+def open_with_empty_numba_cache(browser, notebook: str = EMPTY_CACHE_APP) -> dict:
+    """A fresh server whose numba cache is empty (a first launch ever); at OPEN_AT_S after
+    its start a fresh profile opens notebook: controls, the "preparing" note, figures."""
+    with tempfile.TemporaryDirectory(prefix="rotorlab-numba-") as cache:
+        saved = os.environ.get("NUMBA_CACHE_DIR")
+        os.environ["NUMBA_CACHE_DIR"] = cache  # launch_server passes it to the server
+        try:
+            server = harness.launch_server(harness.ARTIFACTS / "bench-apps-cold-cache.log",
+                                           cull_interval=60, cull_idle_timeout=120,
+                                           wait_http=False)  # fmt: skip
+        finally:
+            if saved is None:
+                os.environ.pop("NUMBA_CACHE_DIR", None)
+            else:
+                os.environ["NUMBA_CACHE_DIR"] = saved
+        try:
+            time.sleep(max(0.0, server.started_at + OPEN_AT_S - time.time()))
+            context = browser.new_context()
+            view = harness.open_view(context, server.url(notebook), notebook,
+                                     retry_refused_s=RENDER_TIMEOUT_S)  # fmt: skip
+            try:
+                controls_s = preparing_s = None
+                deadline = time.monotonic() + RENDER_TIMEOUT_S
+                while time.monotonic() < deadline and preparing_s is None:
+                    state = harness.probe_state(view.page) or {}
+                    if state.get("controlsAt") is not None and controls_s is None:
+                        controls_s = state["controlsAt"] / 1000
+                    if view.page.query_selector(".rotorlab-preparing") is not None:
+                        preparing_s = view.page.evaluate("performance.now()") / 1000
+                    time.sleep(0.05)
+                try:
+                    state = harness.wait_rendered(view, RENDER_TIMEOUT_S)
+                    usable_s = state["renderedAt"] / 1000
+                except TimeoutError:
+                    usable_s = None
+                return {"notebook": notebook, "controls_s": controls_s,
+                        "preparing_note_s": preparing_s, "usable_s": usable_s,
+                        "problems": view.meter.problems(),
+                        "page_errors_text": harness.page_error_texts(view.page)}
+            finally:
+                view.close()
+                context.close()
+        finally:
+            server.stop()
+
+
+def cold_cache_rows(record: dict) -> list[dict]:
+    name = record["notebook"].removesuffix(".ipynb")
+    shown = [t for t in (record["controls_s"], record["preparing_note_s"]) if t is not None]
+    shown_s = max(shown) if len(shown) == 2 else None
+    usable = record["usable_s"]
+    return [
+        row(f"empty numba cache: {name} shows controls and 'preparing' note", shown_s,
+            "", None, f"rotorlab_s ≤ {EMPTY_CACHE_CONTROLS_S:g} s",
+            shown_s is not None and shown_s <= EMPTY_CACHE_CONTROLS_S),
+        row(f"empty numba cache: {name} usable (figures drawn)", usable, "", None,
+            f"rotorlab_s ≤ {EMPTY_CACHE_USABLE_S:g} s",
+            usable is not None and usable <= EMPTY_CACHE_USABLE_S),
+    ]
+
+
 # --------------------------------------------------------------------------- (f) idle
 
 
@@ -327,6 +397,16 @@ def main(quick: bool = False, apps: list[str] | None = None) -> list[dict]:
             report["apps"].setdefault(notebook, {})["at_start"] = record
             save()
         rows.extend(at_start_rows(at_start))
+
+        # -- (g) first launch ever
+        log(f"fresh start with an empty numba cache, {EMPTY_CACHE_APP} opened at {OPEN_AT_S:g} s")
+        try:
+            cold = report["empty_numba_cache"] = open_with_empty_numba_cache(browser)
+            save()
+            rows.extend(cold_cache_rows(cold))
+        except Exception as exc:  # noqa: BLE001
+            traceback.print_exc()
+            rows.append(error_row("empty numba cache", exc))
     report["rows"] = rows
     save()
     return rows
