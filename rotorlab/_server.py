@@ -69,6 +69,9 @@ del _rotorlab_warm_up
 """
 
 WARM_UP_TIMEOUT_S = 300.0
+# A page that took a warm kernel still has its own work to do (its notebook runs, its
+# scripts load): the next warm-up waits this long so as not to compete with it for the CPU.
+REFILL_DELAY_S = 4.0
 PAGE_CONNECT_TIMEOUT_S = 600.0  # a page still not connected after this has gone away
 
 
@@ -158,7 +161,7 @@ class WarmKernelManager(AsyncMappingKernelManager):
         else:
             taken = await super().start_kernel(kernel_id=kernel_id, path=path, **kwargs)
         self._awaiting_page[taken] = utcnow()
-        self._fill_soon()
+        asyncio.get_event_loop().call_later(REFILL_DELAY_S, self._fill_soon)
         return taken
 
     async def shutdown_kernel(self, kernel_id, *args, **kwargs):

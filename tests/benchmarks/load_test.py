@@ -13,14 +13,16 @@ the same moment (a start barrier) and each, in order:
    visit per app in headless Chromium (``performance.getEntriesByType('resource')``, the
    kernel's own ``/api/kernels/...`` URLs left out) on a server of its own, so that no
    recording kernel is left on the servers measured;
-3. opens the kernel's websocket (Jupyter's JSON protocol), sends ``kernel_info_request``
-   and waits for the reply, then asks for the widgets as ipywidgets 8's front end does
-   (``comm_open`` on ``jupyter.widget.control``, ``request_states``) and waits for
-   ``update_states``; an app that simulates after its page is up (defect spectra, run-up)
-   has no figure in those states, and its student also waits for the first figure widget
-   the kernel creates. That moment is the student's **rendered** time, from the common
-   start; the times to the first HTML byte, to the whole HTML, to the static files and to
-   the widget states are kept too;
+3. opens the kernel's websocket with Jupyter's v1 websocket protocol, as the browser's
+   front end does (see V1_PROTOCOL for why not the legacy JSON one), sends
+   ``kernel_info_request`` and waits for the reply, then asks for the widgets as ipywidgets
+   8's front end does (``comm_open`` on ``jupyter.widget.control``, ``request_states``) and
+   waits for ``update_states``, and for a figure in the page: a box whose children include
+   a plotly figure widget. Most apps have that in their states; an app that simulates after
+   its page is up (defect spectra, run-up) creates its figures and puts them in their box
+   when its first run is over. That moment is the student's **rendered** time, from the
+   common start; the times to the first HTML byte, the whole HTML, the static files, the
+   kernel_info reply and the widget states are kept too;
 4. once every student rendered (or the load phase ended), all at once: one step of the
    slider that drives a figure (the one the browser tests found, test-artifacts/
    browser_apps.json, else the first slider), sent as the slider's front end sends it; the
@@ -29,34 +31,37 @@ the same moment (a start barrier) and each, in order:
 5. closes its websocket (the browser leaving the page).
 
 What a simulated student does NOT do: run the page's JavaScript. No parsing, layout, widget
-views or plotly drawing: what a browser computes is computed on the student's own computer,
-and on this 2-core machine 25 Chromium pages measure only Chromium. Its HTTP client opens a
-connection per request where a browser reuses six (cheap on 127.0.0.1), and it asks for the
-static files once the HTML is complete, where a browser starts on the head's earlier. So
-one **canary**, a real headless Chromium page (``--canary-app``, default jeffcott_rotor),
-opens its app at the same moment as the class (one more page for the server) and steps its
-slider together with them: its render time (harness.py's definition: controls shown and
-every figure drawn, measured in the page from its navigation) and its slider latency
-(keydown to the first frame with a redrawn figure) are one true student's under the load.
+views, plotly drawing: what a browser computes, it computes on the student's own computer,
+and 25 Chromium pages on this 2-core machine measure Chromium, not the server. It sends no
+cookie, opens a connection per request where a browser keeps six open (cheap on 127.0.0.1),
+and asks for the static files once the HTML is complete, where a browser starts on those of
+the page's head earlier. So one **canary**, a real headless Chromium page (--canary-app,
+default jeffcott_rotor), opens its app at the same moment as the class (one page more for
+the server) and steps its slider together with them: its render time (harness.py's
+definition: controls shown and every figure drawn, measured in the page from its
+navigation) and its slider latency (keydown to the first frame with a redrawn figure) are
+one true student's under the class's load.
 
 For each N: a fresh `rotorlab serve` (short culling) is started and left to settle, its
-idle memory is taken, then the class and the canary. Reported (stdout tables and
-test-artifacts/load_test.json): time until every student rendered and the median; the
-canary's render time and slider latency; the class's slider latency, median and max; peak
-memory of the server and its kernels (/proc, every 0.5 s); CPU of the server process, of its
-kernels and of this load generator during the load phase; errors; and, once every websocket
-is closed, whether every kernel is culled and memory returns within 10 % of idle.
-Errors (each one fails the run): HTTP errors, websocket errors, students not rendered before
-the deadline, kernel ``error`` messages, error replies and tracebacks on stderr, Voilà's
-error texts in a page, the canary's page and console errors and failed requests, requests
-that left 127.0.0.1, failing lines in the server log. Target for N = 25: every page (the
-students' and the canary's) rendered within 30 s, no error.
+idle memory is taken, then the class and the canary. Reported (two tables on stdout, all
+details in test-artifacts/load_test.json): the time until every student rendered and the
+median; the canary's render time and slider latency; the class's slider latency, median and
+max; peak memory of the server and its kernels (/proc, every 0.5 s); CPU during the load
+phase of the server process, its kernels, this load generator, the canary's Chromium, and
+the machine's busy share (other work on the machine included); errors; and, once every
+websocket is closed, whether every kernel is culled and memory returns within 10 % of idle
+(with the pages whose kernels are left). Errors, each of which fails the run: HTTP errors,
+websocket errors, students not rendered before the deadline, kernel ``error`` messages,
+error replies and tracebacks on stderr, Voilà's error texts in a page, the canary's page
+errors, console errors and failed requests, requests that left 127.0.0.1, failing lines in
+the server log. Target for N = 25: every page (the students' and the canary's) rendered
+within 30 s, with no error.
 
 Bounded: N <= 60; each run's load phase stops after --timeout s (default 300) whatever its
 state, the slider steps have 60 s of their own, then culling is awaited at most cull
 timeout + 70 s; server start-up and settling have their own bound (--settle-timeout, 240 s),
 and a watchdog kills the server and this process if a run takes 2 minutes longer than all
-that. Only 127.0.0.1 is addressed.
+that. The recording visits have 180 s each. Only 127.0.0.1 is addressed.
 
     python tests/benchmarks/load_test.py --students 10 25 50
     rotorlab bench --load 10 25
@@ -79,7 +84,6 @@ import threading
 import time
 import uuid
 import zlib
-from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import urlsplit
 
@@ -104,10 +108,13 @@ SLIDER_TIMEOUT_S = 60.0
 BROWSER_CONNECTIONS = 6  # Chromium's parallel connections per host over HTTP/1.1
 CANARY_APP = "jeffcott_rotor.ipynb"
 RECORD_TIMEOUT_S = 180.0  # one recording visit (a simulation app draws after its run)
-WS_MAX_MESSAGE_BYTES = 512 * 2**20  # widget states with figure data exceed tornado's 10 MiB
+WS_MAX_MESSAGE_BYTES = 512 * 2**20  # tornado's default, 10 MiB, would cut big widget states
 GZIP = {"Accept-Encoding": "gzip"}
 
 KERNEL_ID = re.compile(r'"kernelId":\s*"([0-9a-fA-F-]{36})"')
+KERNEL_IN_URL = re.compile(r"/api/kernels/([0-9a-fA-F-]{36})")
+# the widget views a page shows (its outputs' application/vnd.jupyter.widget-view+json)
+PAGE_VIEW = re.compile(r'widget-view\+json":\s*\{"model_id":\s*"(\w+)"')
 SLIDER_MODELS = ("FloatSliderModel", "IntSliderModel", "FloatLogSliderModel",
                  "SelectionSliderModel")  # fmt: skip
 # ipywidgets 8's protocol versions (ipywidgets/_version.py); a major mismatch is refused
@@ -115,8 +122,8 @@ WIDGET_PROTOCOL_VERSION, CONTROL_PROTOCOL_VERSION = "2.1.0", "1.0.0"
 JUPYTER_PROTOCOL_VERSION = "5.3"
 # The browser's protocol (@jupyterlab/services). Not the legacy JSON one: Voilà 0.5.13's
 # websocket handler reads every binary frame it sends as v1 (to drop execute_input), so a
-# legacy frame with buffers (widget states with figure data) makes it build a list of ~1e17
-# offsets: the server hangs at 100 % CPU, its memory growing without end.
+# legacy frame with buffers (widget states with figure data) has it build a list of some
+# 1e17 offsets: the server hangs at 100 % CPU, its memory growing until it is killed.
 V1_PROTOCOL = "v1.kernel.websocket.jupyter.org"
 # Resource entries of a page, in the order the browser started them
 RESOURCES_JS = """() => performance.getEntriesByType('resource')
@@ -152,8 +159,11 @@ PARTS = ("header", "parent_header", "metadata", "content")
 
 
 def encode_frame(message: dict) -> bytes:
-    chunks = [message["channel"].encode(),
-              *(json.dumps(message[part]).encode() for part in PARTS), *message["buffers"]]
+    chunks = [
+        message["channel"].encode(),
+        *(json.dumps(message[part]).encode() for part in PARTS),
+        *message["buffers"],
+    ]
     offsets = [8 * (len(chunks) + 2)]
     for chunk in chunks:
         offsets.append(offsets[-1] + len(chunk))
@@ -182,15 +192,38 @@ def is_figure_state(state: dict) -> bool:
     return any(key.startswith("_py2js_") for key in state)
 
 
-def carries_figure(message: dict) -> bool:
-    """Widget states that hold a figure, or a figure widget the kernel just created."""
+def widget_states(message: dict) -> list[tuple[str, dict]]:
+    """(model id, state) of every widget a kernel message creates, updates or lists."""
     msg_type = message.get("header", {}).get("msg_type")
     data = comm_data(message)
-    if msg_type == "comm_open":
-        return is_figure_state(data.get("state") or {})
+    if msg_type == "comm_open" or (msg_type == "comm_msg" and data.get("method") == "update"):
+        return [(message["content"].get("comm_id"), data.get("state") or {})]
     if msg_type == "comm_msg" and data.get("method") == "update_states":
-        return any(is_figure_state(s.get("state") or {}) for s in data["states"].values())
-    return False
+        return [(model_id, s.get("state") or {}) for model_id, s in data["states"].items()]
+    return []
+
+
+class FigureShown:
+    """A predicate over a kernel's messages: true at the first that shows a figure widget,
+    in a box (a box's `children` naming a figure model) or as one of the page's own views:
+    then a browser has a figure to draw.
+
+    The widget states list the figures of an app that draws them while its notebook runs;
+    an app that simulates first (in a thread, after the page is up) creates its figures
+    later and then puts them in its figure box, once its run is over (a slider step sent
+    during that run is dropped by the app).
+    """
+
+    def __init__(self, page_views: list[str]):
+        self.page_views = set(page_views)
+        self.figures: set[str] = set()
+
+    def __call__(self, message: dict) -> bool:
+        states = widget_states(message)
+        self.figures.update(model_id for model_id, state in states if is_figure_state(state))
+        shown = self.page_views | {ref.removeprefix("IPY_MODEL_") for _, state in states
+                                   for ref in state.get("children") or ()}  # fmt: skip
+        return not shown.isdisjoint(self.figures)
 
 
 def is_figure_update(message: dict) -> bool:
@@ -204,14 +237,14 @@ def is_figure_update(message: dict) -> bool:
 
 def kernel_error(message: dict) -> str | None:
     """The error a kernel message reports: an `error` message, an error reply, or a
-    traceback written to stderr (a failing widget callback)."""
+    traceback written to stderr (an app's callback that failed: _base.App._guarded)."""
     msg_type = message.get("header", {}).get("msg_type", "?")
     content = message.get("content") or {}
     if msg_type == "error" or content.get("status") == "error":
         return f"{msg_type}: {content.get('ename')}: {str(content.get('evalue'))[:200]}"
     if msg_type == "stream" and content.get("name") == "stderr":
         text = content.get("text", "")
-        if "Traceback" in text or "Error" in text:
+        if "Traceback" in text:
             return f"stderr: {' '.join(text.split())[-300:]}"
     return None
 
@@ -259,7 +292,12 @@ class KernelChannel:
                 break
             self.frames_in += 1
             self.bytes_in += len(frame)
-            self._dispatch(decode_frame(frame))
+            try:
+                message = decode_frame(frame)
+            except (ValueError, struct.error, UnicodeDecodeError) as exc:
+                self.errors.append(f"a frame not in the v1 protocol: {exc}")
+                continue
+            self._dispatch(message)
         if not self._closing:
             self.errors.append(f"websocket closed by the server (code {self.ws.close_code})")
         for _, future in self._waiters:
@@ -297,8 +335,11 @@ def plain_text(html_text: str | None) -> str:
 
 def choose_slider(states: dict, label: str | None) -> tuple[str, str, dict] | None:
     """(model id, model name, state) of the slider labelled `label`, else the first one."""
-    sliders = [(model_id, s["model_name"], s["state"]) for model_id, s in states.items()
-               if s.get("model_name") in SLIDER_MODELS and not s["state"].get("disabled")]
+    sliders = [
+        (model_id, s["model_name"], s["state"])
+        for model_id, s in states.items()
+        if s.get("model_name") in SLIDER_MODELS and not s["state"].get("disabled")
+    ]
     wanted = plain_text(label)
     named = [s for s in sliders if plain_text(s[2].get("description")) == wanted]
     return (named or sliders or [None])[0]
@@ -314,30 +355,36 @@ def one_step(model_name: str, state: dict) -> dict:
     if model_name == "FloatLogSliderModel":  # min, max and step are exponents of base
         exponent = math.log(value, state["base"])
         up = exponent + step
-        return {"value": state["base"] ** (up if up <= high + 1e-12 else exponent - step)}
-    up = value + step
-    return {"value": up if up <= high + 1e-12 * max(1.0, abs(high)) else value - step}
+        value = state["base"] ** (up if up <= high + 1e-12 else exponent - step)
+    else:
+        up = value + step
+        value = up if up <= high + 1e-12 * max(1.0, abs(high)) else value - step
+    if model_name == "IntSliderModel":
+        return {"value": int(value)}
+    return {"value": float(f"{value:.12g}")}  # as a slider shows it: 9.97, not 9.970000000000002
 
 
 # --------------------------------------------------------------------------- a student
 
 
-@dataclass
 class Student:
-    """One simulated student: what it did, when (s since the common start), what failed."""
+    """One simulated student: what it did, when (s since the common start), what failed.
 
-    index: int
-    notebook: str
-    phase: str = "waiting for the start"
-    times: dict = field(default_factory=dict)
-    html_bytes: int = 0
-    asset_bytes: int = 0
-    assets: int = 0
-    kernel_id: str | None = None
-    states: dict = field(default_factory=dict)
-    slider: dict = field(default_factory=dict)
-    errors: list[str] = field(default_factory=list)
-    channel: KernelChannel | None = None
+    (A plain class: `rotorlab bench --load` imports this file without registering it as a
+    module, which @dataclass needs for these annotations.)
+    """
+
+    def __init__(self, index: int, notebook: str):
+        self.index, self.notebook = index, notebook
+        self.phase = "waiting for the start"
+        self.times: dict[str, float] = {}
+        self.html_bytes = self.asset_bytes = self.assets = 0
+        self.kernel_id: str | None = None
+        self.page_views: list[str] = []
+        self.states: dict = {}
+        self.slider: dict = {}
+        self.errors: list[str] = []
+        self.channel: KernelChannel | None = None
 
     @property
     def rendered_s(self) -> float | None:
@@ -363,27 +410,29 @@ class Classroom:
         self.server, self.assets, self.preferred = server, assets, preferred
         self.students = [Student(i, notebooks[i % len(notebooks)]) for i in range(n_students)]
         self.failure: str | None = None
-        self.stepped_at: float | None = None
 
-    # -- the phases, run by run_class in its thread
     async def run(self, start: float, deadline: float, step_barrier: threading.Barrier):
-        client = AsyncHTTPClient(force_instance=True,
-                                 max_clients=len(self.students) * BROWSER_CONNECTIONS + 1)
+        """All students start at `start`, render (until `deadline` at the latest), meet the
+        canary at `step_barrier`, step their sliders together, and leave."""
+        client = AsyncHTTPClient(
+            force_instance=True, max_clients=len(self.students) * BROWSER_CONNECTIONS + 1
+        )
         go = asyncio.Event()
         visits = [asyncio.ensure_future(self._bounded_visit(s, client, go, start, deadline))
                   for s in self.students]  # fmt: skip
-        await asyncio.sleep(max(0.0, start - time.monotonic()))
-        go.set()
-        await asyncio.gather(*visits)
-        client.close()
-        await rendezvous(step_barrier, deadline)
-        self.stepped_at = time.monotonic()
-        ready = [s for s in self.students if s.rendered_s is not None]
-        await asyncio.gather(*(self._step_slider(s) for s in ready))
-        for student in self.students:
-            if student.channel is not None:
-                student.channel.close()
-        await asyncio.sleep(0.5)  # let the close frames go out before the loop ends
+        try:
+            await asyncio.sleep(max(0.0, start - time.monotonic()))
+            go.set()
+            await asyncio.gather(*visits)
+            client.close()
+            await rendezvous(step_barrier, deadline)
+            ready = [s for s in self.students if s.rendered_s is not None]
+            await asyncio.gather(*(self._step_slider(s) for s in ready))
+        finally:
+            for student in self.students:
+                if student.channel is not None:
+                    student.channel.close()
+            await asyncio.sleep(0.5)  # let the close frames go out before the loop ends
 
     def run_in_thread(self, start: float, deadline: float,
                       step_barrier: threading.Barrier) -> threading.Thread:  # fmt: skip
@@ -412,6 +461,7 @@ class Classroom:
     async def _visit(self, student: Student, client, start: float, deadline: float) -> None:
         html = await self._get_page(student, client, start, deadline)
         student.kernel_id = page_kernel_id(student, html)
+        student.page_views = PAGE_VIEW.findall(html)
         if student.kernel_id is None:
             return
         await self._get_static_files(student, client, start, deadline)
@@ -468,8 +518,10 @@ class Classroom:
     async def _connect(self, student: Student, start: float, deadline: float) -> None:
         student.phase = "connecting to the kernel"
         session = str(uuid.uuid4())
-        url = (f"ws://127.0.0.1:{self.server.port}/api/kernels/{student.kernel_id}/channels"
-               f"?session_id={session}")
+        url = (
+            f"ws://127.0.0.1:{self.server.port}/api/kernels/{student.kernel_id}/channels"
+            f"?session_id={session}"
+        )
         ws = await websocket_connect(HTTPRequest(url, **timeouts(deadline)),
                                      max_message_size=WS_MAX_MESSAGE_BYTES,
                                      subprotocols=[V1_PROTOCOL])  # fmt: skip
@@ -486,7 +538,7 @@ class Classroom:
         ask for every widget's state; then wait for a figure among them (or created soon)."""
         channel = student.channel
         control = uuid.uuid4().hex
-        figure = channel.first(carries_figure)  # before asking: it may come with the states
+        figure = channel.first(FigureShown(student.page_views))  # may come with the states
         states = channel.first(lambda m: m.get("header", {}).get("msg_type") == "comm_msg"
                                and comm_data(m).get("method") == "update_states"
                                and m["content"].get("comm_id") == control)  # fmt: skip
@@ -499,7 +551,7 @@ class Classroom:
                      {"version": CONTROL_PROTOCOL_VERSION})  # fmt: skip
         student.states = comm_data(await states)["states"]
         student.times["widget_states"] = since(start)
-        student.phase = "waiting for a figure widget (the app's first run)"
+        student.phase = "waiting for a figure in the page (the app's first run)"
         await figure
         student.times["rendered"] = since(start)
         student.phase = "rendered"
@@ -514,17 +566,18 @@ class Classroom:
         student.slider = {"slider": plain_text(state.get("description")), "change": change}
         redrawn = student.channel.first(is_figure_update)
         sent_at = time.monotonic()
-        student.channel.send("shell", "comm_msg",
-                             {"comm_id": model_id, "data": {"method": "update", "state": change,
-                                                            "buffer_paths": []}},
-                             {"version": WIDGET_PROTOCOL_VERSION})  # fmt: skip
         try:
+            student.channel.send("shell", "comm_msg",
+                                 {"comm_id": model_id,
+                                  "data": {"method": "update", "state": change,
+                                           "buffer_paths": []}},
+                                 {"version": WIDGET_PROTOCOL_VERSION})  # fmt: skip
             await asyncio.wait_for(redrawn, SLIDER_TIMEOUT_S)
             student.slider["latency_s"] = round(since(sent_at), 4)
         except TimeoutError:
             student.slider["error"] = f"no figure update within {SLIDER_TIMEOUT_S:g} s"
-        except ConnectionError as exc:
-            student.slider["error"] = str(exc)
+        except Exception as exc:  # noqa: BLE001 - its websocket is gone: recorded
+            student.slider["error"] = f"{type(exc).__name__}: {exc}"
 
 
 def timeouts(deadline: float) -> dict:
@@ -569,9 +622,13 @@ class Canary:
         self.result: dict = {"notebook": notebook, "errors": []}
 
     def open_and_render(self, start: float, deadline: float) -> None:
+        """Navigate at `start` (the tab and its meter made before, so as not to be late),
+        wait until rendered; the render time is the page's, from its navigation."""
+        page = self.context.new_page()
+        meter = harness.PageMeter(page)
         time.sleep(max(0.0, start - time.monotonic()))
-        self.view = harness.open_view(self.context, self.server.url(self.notebook),
-                                      self.notebook, blocking=False)  # fmt: skip
+        self.view = harness.View(self.notebook, page, meter, time.time())
+        page.evaluate("url => { window.location.href = url; }", self.server.url(self.notebook))
         try:
             harness.wait_rendered(self.view, max(1.0, deadline - time.monotonic()))
             self.result["render_s"] = self.view.render_s
@@ -609,6 +666,9 @@ class Canary:
         if self.view.state.get("errorText"):
             self.result["errors"].append(f"canary page shows: {self.view.state['errorText']}")
         self.result["bytes"] = self.view.meter.snapshot()["total_bytes"]
+        kernel_urls = [u for u in self.view.meter.requests if "/api/kernels/" in u]
+        if kernel_urls:
+            self.result["kernel_id"] = KERNEL_IN_URL.search(kernel_urls[0]).group(1)
 
 
 # --------------------------------------------------------------------------- static files
@@ -661,9 +721,18 @@ def idle_memory(server, samples: int = 3) -> dict:
     }
 
 
+def machine_jiffies() -> tuple[int, int]:
+    """(busy, total) CPU time of the whole machine so far, from /proc/stat's first line."""
+    with open("/proc/stat") as f:
+        fields = [int(x) for x in f.readline().split()[1:]]
+    idle = fields[3] + fields[4]  # idle + iowait
+    return sum(fields) - idle, sum(fields)
+
+
 class CpuWindow:
-    """CPU seconds over a window: the server process(es), its kernels, this process, and
-    Chromium (the canary) — from /proc; processes born in the window count from zero."""
+    """CPU seconds over a window: the server process(es), its kernels, this process (the
+    load generator), Chromium (the canary), and the whole machine's busy share (other work
+    on it included) — from /proc; processes born in the window count from zero."""
 
     def __init__(self, server_pid: int, chromium_pid: int | None):
         self.server_pid, self.chromium_pid = server_pid, chromium_pid
@@ -678,19 +747,22 @@ class CpuWindow:
 
     def __enter__(self) -> CpuWindow:
         self.started, self.before = time.monotonic(), self._ticks()
-        self.process_before = os.times()
+        self.process_before, self.machine_before = os.times(), machine_jiffies()
         return self
 
     def __exit__(self, *exc) -> None:
         self.elapsed, after = since(self.started), self._ticks()
-        own = os.times()
+        own, machine = os.times(), machine_jiffies()
         self.cpu_s = {group: sum(t - self.before[group].get(p, 0) for p, t in ticks.items())
                       / harness.CLK_TCK for group, ticks in after.items()}  # fmt: skip
         self.cpu_s["load_generator"] = (own.user + own.system - self.process_before.user
                                         - self.process_before.system)  # fmt: skip
+        busy, total = (m - b for m, b in zip(machine, self.machine_before, strict=True))
+        self.machine_busy = busy / total if total else None
 
     def report(self) -> dict:
         return {"window_s": round(self.elapsed, 1), "cores": os.cpu_count(),
+                "machine_busy_percent": round(100 * self.machine_busy, 1),
                 **{f"{group}_cpu_s": round(s, 1) for group, s in self.cpu_s.items()},
                 **{f"{group}_percent_of_core": round(100 * s / self.elapsed, 1)
                    for group, s in self.cpu_s.items()}}  # fmt: skip
@@ -732,7 +804,7 @@ def run(n_students: int, browser, static_files: dict[str, list[str]], timeout_s:
         summarise(classroom, canary, result)
         result["server_errors"] = server.server_errors(log_mark)
         result["errors"].extend(f"server log: {line[:200]}" for line in result["server_errors"])
-        recovery(server, idle, recovery_s, result)
+        recovery(server, idle, recovery_s, kernel_owners(classroom, canary), result)
     finally:
         watchdog.cancel()
         server.stop()
@@ -777,11 +849,15 @@ def median_max(values: list[float]) -> dict:
 
 
 def summarise(classroom: Classroom, canary: Canary, result: dict) -> None:
+    """The class's numbers (renders, phases, sliders, bytes) and its errors into result."""
     students = classroom.students
     rendered = [s.rendered_s for s in students if s.rendered_s is not None]
     result["rendered"] = len(rendered)
     result["all_rendered_s"] = max(rendered) if len(rendered) == len(students) else None
     result["render_s"] = median_max(rendered)
+    result["render_s_by_app"] = {nb: median_max([s.rendered_s for s in students
+                                                 if s.notebook == nb and s.rendered_s])
+                                 for nb in sorted({s.notebook for s in students})}  # fmt: skip
     result["phases_s"] = {phase: median_max([s.times[phase] for s in students
                                              if phase in s.times])
                           for phase in ("first_byte", "html", "static_files", "websocket",
@@ -789,24 +865,50 @@ def summarise(classroom: Classroom, canary: Canary, result: dict) -> None:
     latencies = [s.slider["latency_s"] for s in students if "latency_s" in s.slider]
     result["slider_steps"] = sum(1 for s in students if "change" in s.slider)
     result["slider_latency_s"] = median_max(latencies)
-    result["bytes_per_student"] = median_max([s.html_bytes + s.asset_bytes
-                                              + (s.channel.bytes_in if s.channel else 0)
-                                              for s in students if s.rendered_s is not None])
+    result["bytes_per_student"] = median_max(
+        [
+            s.html_bytes + s.asset_bytes + (s.channel.bytes_in if s.channel else 0)
+            for s in students
+            if s.rendered_s is not None
+        ]
+    )
     result["canary"] = canary.result
     result["per_student"] = [s.record() for s in students]
-    errors = result["errors"]
+    collect_errors(students, canary, result["errors"])
+    log(
+        f"N={len(students)}: {len(rendered)} rendered, slowest "
+        f"{fmt(result['render_s']['max'])} s, canary {fmt(canary.result.get('render_s'))} s"
+    )
+
+
+def collect_errors(students: list[Student], canary: Canary, errors: list[str]) -> None:
     for s in students:
         tag = f"student {s.index} ({s.notebook})"
         errors.extend(f"{tag}: {e}" for e in s.all_errors())
         if s.rendered_s is not None and "error" in s.slider:
             errors.append(f"{tag} slider {s.slider.get('slider')!r}: {s.slider['error']}")
     errors.extend(canary.result["errors"])
-    log(f"N={len(students)}: {len(rendered)} rendered, slowest "
-        f"{fmt(result['render_s']['max'])} s, canary {fmt(canary.result.get('render_s'))} s")
 
 
-def recovery(server, idle: dict, wait_s: float, result: dict) -> None:
-    """After the websockets closed: wait (at most wait_s) for culling to bring memory back."""
+def kernel_owners(classroom: Classroom, canary: Canary) -> dict[str, str]:
+    owners = {s.kernel_id: f"student {s.index} ({s.notebook})"
+              for s in classroom.students if s.kernel_id}  # fmt: skip
+    if canary.result.get("kernel_id"):
+        owners[canary.result["kernel_id"]] = f"the canary ({canary.notebook})"
+    return owners
+
+
+def kernels_left(server, owners: dict[str, str]) -> list[dict]:
+    """The kernels still running, with whose page they served (the warm pool's have none)."""
+    return [{"kernel_id": m["id"], "page": owners.get(m["id"], "none (warm pool)"),
+             "connections": m.get("connections"), "last_activity": m.get("last_activity"),
+             "execution_state": m.get("execution_state")}
+            for m in server.kernel_models()]  # fmt: skip
+
+
+def recovery(server, idle: dict, wait_s: float, owners: dict[str, str], result: dict) -> None:
+    """After the websockets closed: wait (at most wait_s) for culling to bring memory back;
+    name the kernels of pages that are left."""
     closed_at = time.monotonic()
     limit = idle["total_rss_mb"] * (1 + MEMORY_RECOVERY)
     end = closed_at + wait_s
@@ -824,6 +926,7 @@ def recovery(server, idle: dict, wait_s: float, result: dict) -> None:
         "seconds_after_close": time.monotonic() - closed_at,
         "every_kernel_culled": culled,
         "within_10pct_of_idle": recovered,
+        "page_kernels_left": [k for k in kernels_left(server, owners) if k["kernel_id"] in owners],
     }
     log(f"N={result['students']}: after close {snap['total_rss_mb']:.0f} MB, "
         f"{snap['n_kernels']} kernels, recovered: {recovered}")  # fmt: skip
@@ -871,8 +974,8 @@ def columns(lines: list[tuple[str, ...]]) -> str:
 def table(results: list[dict]) -> str:
     """The headline per N: renders, slider latencies, memory, CPU, errors, culling."""
     head = ("N", "rendered", "all s", "median s", "canary s", "canary slider ms",
-            "slider median ms", "slider max ms", "peak MB", "kernels", "server CPU %",
-            "kernels CPU %", "errors", "culled", "recovered", "ok")  # fmt: skip
+            "slider median ms", "slider max ms", "peak MB", "kernels", "server %core",
+            "kernels %core", "errors", "culled", "recovered", "ok")  # fmt: skip
     lines = [head]
     for r in results:
         peak, after, cpu = r.get("peak", {}), r.get("after_close", {}), r.get("cpu", {})
@@ -895,15 +998,19 @@ def table(results: list[dict]) -> str:
 def phases_table(results: list[dict]) -> str:
     """Where a student's time went: median / max seconds since the common start."""
     phases = ("first_byte", "html", "static_files", "kernel_info", "widget_states")
-    head = ("N", *(f"{p} s" for p in phases), "MB/student", "load gen CPU %")
+    head = ("N", *(f"{p} s" for p in phases), "MB/student", "load gen %core",
+            "canary %core", "machine busy %")  # fmt: skip
     lines = [head]
     for r in results:
         times = r.get("phases_s", {})
         cells = [f"{fmt(times.get(p, {}).get('median'))} / {fmt(times.get(p, {}).get('max'))}"
                  for p in phases]  # fmt: skip
+        cpu = r.get("cpu", {})
         lines.append((str(r["students"]), *cells,
                       fmt(r.get("bytes_per_student", {}).get("median"), 1e-6, 2),
-                      fmt(r.get("cpu", {}).get("load_generator_percent_of_core"), 1, 0)))
+                      fmt(cpu.get("load_generator_percent_of_core"), 1, 0),
+                      fmt(cpu.get("chromium_canary_percent_of_core"), 1, 0),
+                      fmt(cpu.get("machine_busy_percent"), 1, 0)))  # fmt: skip
     return columns(lines)
 
 
@@ -919,8 +1026,12 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                         metavar="S", help="the server's idle-kernel timeout (default "
                         f"{CULL_IDLE_TIMEOUT_S} s, as rotorlab serve)")  # fmt: skip
     parser.add_argument("--apps", nargs="+", metavar="NAME", help="only these app notebooks")
-    parser.add_argument("--canary-app", default=CANARY_APP, metavar="NAME",
-                        help=f"the app of the one real browser page (default {CANARY_APP})")
+    parser.add_argument(
+        "--canary-app",
+        default=CANARY_APP,
+        metavar="NAME",
+        help=f"the app of the one real browser page (default {CANARY_APP})",
+    )
     args = parser.parse_args(argv)
     bad = [n for n in args.students if not 1 <= n <= MAX_STUDENTS]
     if bad:
@@ -942,8 +1053,9 @@ def main(argv: list[str] | None = None) -> int:
     with harness.Browser() as browser:
         try:
             notebooks = args.apps or harness.app_notebooks()
-            report["static_files"] = static = record_static_files(browser, notebooks,
-                                                                  args.settle_timeout)
+            report["static_files"] = static = record_static_files(
+                browser, notebooks, args.settle_timeout
+            )
         except Exception as exc:  # noqa: BLE001 - without the lists there is no class
             log(f"recording the static files failed: {type(exc).__name__}: {exc}")
             report["error"] = f"recording the static files: {type(exc).__name__}: {exc}"
@@ -951,8 +1063,11 @@ def main(argv: list[str] | None = None) -> int:
             return 1
         for n in args.students:
             try:
-                report["runs"].append(run(n, browser, static, args.timeout, args.settle_timeout,
-                                          args.apps, args.cull_idle_timeout, args.canary_app))
+                report["runs"].append(run(
+                    n, browser, static, timeout_s=args.timeout,
+                    settle_timeout_s=args.settle_timeout, apps=args.apps,
+                    cull_idle_timeout=args.cull_idle_timeout, canary_app=args.canary_app,
+                ))  # fmt: skip
             except Exception as exc:  # noqa: BLE001 - report it, go on with the next size
                 log(f"N={n}: {type(exc).__name__}: {exc}")
                 report["runs"].append({"students": n, "ok": False,
@@ -964,6 +1079,11 @@ def main(argv: list[str] | None = None) -> int:
     for r in report["runs"]:
         for error in r.get("errors", [])[:20]:
             print(f"N={r['students']}: {error}")
+        left = r.get("after_close", {}).get("page_kernels_left", [])
+        for kernel in left[:5]:
+            print(f"N={r['students']}: not culled: the kernel of {kernel['page']} "
+                  f"({kernel['connections']} connections, last activity "
+                  f"{kernel['last_activity']})")  # fmt: skip
     print(f"details: {ARTIFACT}")
     return 0 if all(r.get("ok") for r in report["runs"]) else 1
 
