@@ -4,33 +4,46 @@
 // An ES module with code splitting: the entry (widget + plotly.js core + 2-D traces) and a
 // chunk with the 3-D scatter that only a figure with a 3-D trace imports. Chunk names carry a
 // content hash; the server adds the entry's hash to its URL, so browsers may cache all of it
-// for good. The esbuild settings (aliases, plugins, defines) are the ones plotly.js builds
-// its own bundles with.
+// for good. The esbuild settings (aliases, the GLSL and environment plugins, defines) are the
+// ones plotly.js builds its own bundles with. The build does not depend on where the clone
+// lives (CI rebuilds it and requires the committed files).
 import { mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import * as esbuild from "esbuild";
 import { environmentPlugin } from "esbuild-plugin-environment";
 import { glsl } from "esbuild-plugin-glsl";
-import InlineCSSPlugin from "esbuild-plugin-inline-css";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const outdir = path.join(here, "..", "rotorlab", "templates", "voila", "templates", "rotorlab", "static", "figure");
 const plotlyVersion = JSON.parse(readFileSync(path.join(here, "node_modules", "plotly.js", "package.json"))).version;
 
+// plotly.js requires maplibre's stylesheet (83 kB) when a map trace registers, which none of
+// ours is; a bundler includes it anyway. It is the one stylesheet plotly.js imports (plotly's
+// own styles are JavaScript), so no CSS loader is needed once it is left out.
+const withoutMapStyles = {
+  name: "without-map-styles",
+  setup(build) {
+    build.onResolve({ filter: /maplibre-gl\.css$/ }, () => ({ path: "maplibre-gl.css", namespace: "empty" }));
+    build.onLoad({ filter: /.*/, namespace: "empty" }, () => ({ contents: "", loader: "js" }));
+  },
+};
+
 rmSync(outdir, { recursive: true, force: true });
 mkdirSync(outdir, { recursive: true });
 const result = await esbuild.build({
-  entryPoints: { "figure-widget": path.join(here, "src", "figure-widget.js") },
+  // paths relative to this folder: the output must not depend on where the clone lives
+  absWorkingDir: here,
+  entryPoints: { "figure-widget": "src/figure-widget.js" },
   bundle: true,
   format: "esm",
   splitting: true,
-  outdir,
+  outdir: path.relative(here, outdir),
   chunkNames: "[name]-[hash]",
   minify: process.env.MINIFY !== "0",
   legalComments: "none",
   banner: { js: `/* rotorlab figure widget; plotly.js v${plotlyVersion} (MIT, Plotly, Inc.), trace types: scatter bar barpolar heatmap scatterpolar table; scatter3d in a chunk */` },
-  plugins: [InlineCSSPlugin(), glsl({ minify: true }), environmentPlugin({ NODE_DEBUG: false })],
+  plugins: [withoutMapStyles, glsl({ minify: true }), environmentPlugin({ NODE_DEBUG: false })],
   alias: { regl: "@plotly/regl", stream: "stream-browserify" },
   define: { global: "window", "define.amd": "false" },
   target: "es2020",
