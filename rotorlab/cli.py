@@ -147,10 +147,11 @@ KERNEL_MANAGER = "rotorlab._server.WarmKernelManager"
 # The JupyterLab extensions a page loads: the widget manager (controls), anywidget (the
 # figures' front end is an anywidget module) and Voilà's own widget manager. Also in the
 # repository's jupyter_config.json, for the Voilà that Binder starts.
+IOPUB_TIMEOUT_S = 120
 EXTENSION_ALLOWLIST = ("@jupyter-widgets/jupyterlab-manager", "anywidget",
                        "@voila-dashboards/widgets-manager8")
 DEFAULT_WARM_KERNELS = 2
-MAX_WARM_KERNELS = 16
+MAX_WARM_KERNELS = 64  # a class; each idle warm kernel holds ~165 MB
 
 
 # --------------------------------------------------------------------------- serve
@@ -206,6 +207,10 @@ def voila_command(apps_dir: Path, port: int, cull_interval: int, cull_idle_timeo
         f"--WarmKernelManager.warm_kernels={warm_kernels}",
         f"--MappingKernelManager.cull_interval={cull_interval}",
         f"--MappingKernelManager.cull_idle_timeout={cull_idle_timeout}",
+        # Voilà runs the notebook through nbclient, which waits only 4 s after a cell's reply
+        # for its output: with a class's pages starting kernels at once the output came later,
+        # and the page had no app ("Timeout waiting for IOPub output", 19 of 25 pages)
+        f"--VoilaExecutor.iopub_timeout={IOPUB_TIMEOUT_S}",
         # only the front-end extensions the apps use: each other one installed beside them
         # (plotly's 4.8 MB renderer of static figures, pygments' styles, whatever a user
         # added to the environment) would load on every page for nothing
@@ -292,7 +297,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
         open_when_listening(open_url, port)
     if not 0 <= args.warm_kernels <= MAX_WARM_KERNELS:
         raise CliError(f"rotorlab serve: --warm-kernels={args.warm_kernels}: allowed 0.."
-                       f"{MAX_WARM_KERNELS} (each idle warm kernel holds ~150 MB)")
+                       f"{MAX_WARM_KERNELS} (each idle warm kernel holds ~165 MB)")
     command = voila_command(apps_dir, port, args.cull_interval, args.cull_idle_timeout,
                             args.warm_kernels)
     return run_until_stopped(command, env)

@@ -113,7 +113,7 @@ def test_serve_command_binds_localhost_with_rotorlab_template_and_culling(tmp_pa
     command = cli.voila_command(tmp_path, 8123, cull_interval=7, cull_idle_timeout=70)
     assert command[:3] == [sys.executable, "-m", "rotorlab._server"]
     for flag in ("--Voila.ip=127.0.0.1", "--port=8123", "--template=rotorlab",
-                 "--WarmKernelManager.warm_kernels=2",
+                 "--WarmKernelManager.warm_kernels=2", "--VoilaExecutor.iopub_timeout=120",
                  "--VoilaConfiguration.extension_allowlist="
                  + json.dumps(list(cli.EXTENSION_ALLOWLIST)),
                  "--MappingKernelManager.cull_interval=7",

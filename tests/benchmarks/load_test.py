@@ -17,12 +17,14 @@ the same moment (a start barrier) and each, in order:
    front end does (see V1_PROTOCOL for why not the legacy JSON one), sends
    ``kernel_info_request`` and waits for the reply, then asks for the widgets as ipywidgets
    8's front end does (``comm_open`` on ``jupyter.widget.control``, ``request_states``) and
-   waits for ``update_states``, and for a figure in the page: a box whose children include
-   a plotly figure widget. Most apps have that in their states; an app that simulates after
-   its page is up (defect spectra, run-up) creates its figures and puts them in their box
-   when its first run is over. That moment is the student's **rendered** time, from the
-   common start; the times to the first HTML byte, the whole HTML, the static files, the
-   kernel_info reply and the widget states are kept too;
+   waits for ``update_states``, and for a figure in the page: a plotly figure widget
+   reachable from the page's own widget views (those in its HTML) through the models'
+   references. Most apps have that in their states; an app that simulates after its page is
+   up (defect spectra, run-up) creates its figures and puts them in their box when its first
+   run is over; a page whose HTML has no widget view fails at once (a browser shows no app).
+   That moment is the student's **rendered** time, from the common start; the times to the
+   first HTML byte, the whole HTML, the static files, the kernel_info reply and the widget
+   states are kept too;
 4. once every student rendered (or the load phase ended), all at once: one step of the
    slider that drives a figure (the one the browser tests found, test-artifacts/
    browser_apps.json, else the first slider), sent as the slider's front end sends it; the
@@ -115,6 +117,8 @@ KERNEL_ID = re.compile(r'"kernelId":\s*"([0-9a-fA-F-]{36})"')
 KERNEL_IN_URL = re.compile(r"/api/kernels/([0-9a-fA-F-]{36})")
 # the widget views a page shows (its outputs' application/vnd.jupyter.widget-view+json)
 PAGE_VIEW = re.compile(r'widget-view\+json":\s*\{"model_id":\s*"(\w+)"')
+NO_WIDGET_VIEW = ("the page's HTML has no widget view: the notebook's output is missing "
+                  "(see 'Timeout waiting for IOPub output' in the server log)")  # fmt: skip
 SLIDER_MODELS = ("FloatSliderModel", "IntSliderModel", "FloatLogSliderModel",
                  "SelectionSliderModel")  # fmt: skip
 # ipywidgets 8's protocol versions (ipywidgets/_version.py); a major mismatch is refused
@@ -203,27 +207,55 @@ def widget_states(message: dict) -> list[tuple[str, dict]]:
     return []
 
 
-class FigureShown:
-    """A predicate over a kernel's messages: true at the first that shows a figure widget,
-    in a box (a box's `children` naming a figure model) or as one of the page's own views:
-    then a browser has a figure to draw.
+def referenced_models(value) -> set[str]:
+    """The models a widget state refers to: "IPY_MODEL_<id>" values (a box's children, a
+    layout) and the widget views in an Output widget's outputs ("model_id")."""
+    if isinstance(value, str):
+        return {value.removeprefix("IPY_MODEL_")} if value.startswith("IPY_MODEL_") else set()
+    if isinstance(value, dict):
+        found = {value["model_id"]} if isinstance(value.get("model_id"), str) else set()
+        return found.union(*(referenced_models(v) for v in value.values()))
+    if isinstance(value, list):
+        return set().union(*(referenced_models(v) for v in value))
+    return set()
 
-    The widget states list the figures of an app that draws them while its notebook runs;
+
+class FigureShown:
+    """A predicate over a kernel's messages: true at the first after which a figure widget
+    is part of what the page shows (reachable from the page's own widget views through the
+    models' references), when a browser has a figure to draw.
+
+    The widget states hold the figures of an app that draws them while its notebook runs;
     an app that simulates first (in a thread, after the page is up) creates its figures
     later and then puts them in its figure box, once its run is over (a slider step sent
     during that run is dropped by the app).
     """
 
     def __init__(self, page_views: list[str]):
-        self.page_views = set(page_views)
+        self.page_views = page_views
         self.figures: set[str] = set()
+        self.references: dict[str, dict[str, set[str]]] = {}  # model -> trait -> models
 
     def __call__(self, message: dict) -> bool:
-        states = widget_states(message)
-        self.figures.update(model_id for model_id, state in states if is_figure_state(state))
-        shown = self.page_views | {ref.removeprefix("IPY_MODEL_") for _, state in states
-                                   for ref in state.get("children") or ()}  # fmt: skip
-        return not shown.isdisjoint(self.figures)
+        for model_id, state in widget_states(message):
+            if is_figure_state(state):  # its data holds no reference, and is big
+                self.figures.add(model_id)
+            else:  # an update carries only the traits that changed
+                traits = self.references.setdefault(model_id, {})
+                traits.update({key: referenced_models(v) for key, v in state.items()})
+        return self._figure_reachable()
+
+    def _figure_reachable(self) -> bool:
+        seen, todo = set(), list(self.page_views)
+        while todo:
+            model_id = todo.pop()
+            if model_id in self.figures:
+                return True
+            if model_id not in seen:
+                seen.add(model_id)
+                for targets in self.references.get(model_id, {}).values():
+                    todo.extend(targets)
+        return False
 
 
 def is_figure_update(message: dict) -> bool:
@@ -393,6 +425,7 @@ class Student:
     def record(self) -> dict:
         return {"student": self.index, "notebook": self.notebook, "kernel_id": self.kernel_id,
                 "times_s": {k: round(v, 3) for k, v in self.times.items()},
+                "page_views": self.page_views,
                 "html_bytes": self.html_bytes, "static_files": self.assets,
                 "static_bytes": self.asset_bytes,
                 "ws_bytes_in": self.channel.bytes_in if self.channel else 0,
@@ -462,7 +495,9 @@ class Classroom:
         html = await self._get_page(student, client, start, deadline)
         student.kernel_id = page_kernel_id(student, html)
         student.page_views = PAGE_VIEW.findall(html)
-        if student.kernel_id is None:
+        if html and not student.page_views:  # a browser would show a page without the app
+            student.errors.append(NO_WIDGET_VIEW)
+        if student.kernel_id is None or not student.page_views:
             return
         await self._get_static_files(student, client, start, deadline)
         await self._connect(student, start, deadline)
@@ -618,7 +653,7 @@ class Canary:
     def __init__(self, browser, server, notebook: str, slider_label: str | None):
         self.server, self.notebook, self.slider_label = server, notebook, slider_label
         self.context = browser.new_context()  # a fresh profile: cold cache
-        self.view = None
+        self.view = self.document = None
         self.result: dict = {"notebook": notebook, "errors": []}
 
     def open_and_render(self, start: float, deadline: float) -> None:
@@ -626,14 +661,40 @@ class Canary:
         wait until rendered; the render time is the page's, from its navigation."""
         page = self.context.new_page()
         meter = harness.PageMeter(page)
+        page.on("response", self._on_response)
         time.sleep(max(0.0, start - time.monotonic()))
         self.view = harness.View(self.notebook, page, meter, time.time())
         page.evaluate("url => { window.location.href = url; }", self.server.url(self.notebook))
+        self._wait_rendered(deadline)
+
+    def _on_response(self, response) -> None:
+        if response.request.resource_type == "document" and self.document is None:
+            self.document = response  # its body is read later: not in an event handler
+
+    def _wait_rendered(self, deadline: float) -> None:
+        """harness.wait_rendered in slices of 2 s; in between, a page whose HTML came without
+        a widget view fails at once (it would never render; Voilà's script removes the
+        outputs from the DOM once read, so the HTML is what tells)."""
+        while True:
+            try:
+                harness.wait_rendered(self.view, min(2.0, max(0.1, deadline - time.monotonic())))
+                self.result["render_s"] = self.view.render_s
+                return
+            except TimeoutError as exc:
+                if time.monotonic() >= deadline:
+                    self.result["errors"].append(f"canary not rendered: {str(exc)[:300]}")
+                    return
+            if self._html_lacks_widget_view():
+                self.result["errors"].append(f"canary: {NO_WIDGET_VIEW}")
+                return
+
+    def _html_lacks_widget_view(self) -> bool:
+        if self.document is None or not self.view.state.get("domContentLoaded"):
+            return False  # the HTML is not complete yet
         try:
-            harness.wait_rendered(self.view, max(1.0, deadline - time.monotonic()))
-            self.result["render_s"] = self.view.render_s
-        except TimeoutError as exc:
-            self.result["errors"].append(f"canary not rendered: {str(exc)[:300]}")
+            return "widget-view+json" not in self.document.text()
+        except Exception:  # noqa: BLE001 - the body is gone from the browser: no verdict
+            return False
 
     def step_slider(self) -> None:
         if self.result.get("render_s") is None:
@@ -717,6 +778,7 @@ def idle_memory(server, samples: int = 3) -> dict:
     return {
         "total_rss_mb": statistics.median(s["total_rss_mb"] for s in snaps),
         "total_pss_mb": statistics.median(s["total_pss_mb"] for s in snaps),
+        "server_rss_mb": statistics.median(s["server_rss_mb"] for s in snaps),
         "n_kernels": max(s["n_kernels"] for s in snaps),
     }
 
@@ -922,6 +984,8 @@ def recovery(server, idle: dict, wait_s: float, owners: dict[str, str], result: 
     recovered = culled and snap["total_rss_mb"] <= limit
     result["after_close"] = {
         "total_rss_mb": snap["total_rss_mb"],
+        "server_rss_mb": snap["server_rss_mb"],  # the server process(es), kernels apart
+        "kernel_rss_mb": snap["kernel_rss_mb"],
         "n_kernels": snap["n_kernels"],
         "seconds_after_close": time.monotonic() - closed_at,
         "every_kernel_culled": culled,
