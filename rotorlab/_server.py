@@ -170,16 +170,26 @@ class WarmKernelManager(AsyncMappingKernelManager):
         self._awaiting_page.pop(kernel_id, None)
         return await super().shutdown_kernel(kernel_id, *args, **kwargs)
 
+    def notify_connect(self, kernel_id):
+        # the page has connected: from now on its kernel is culled like any other
+        self._awaiting_page.pop(kernel_id, None)
+        super().notify_connect(kernel_id)
+
     async def cull_kernels(self):
         now = utcnow()
         for kernel_id in self._ready:
             kernel = self._kernels.get(kernel_id)
             if kernel is not None:
                 kernel.last_activity = now
+        # a kernel still starting (a class's burst) has no activity yet; jupyter_server's
+        # culler would log a traceback for each
+        for kernel in list(self._kernels.values()):
+            if getattr(kernel, "last_activity", now) is None:
+                kernel.last_activity = now
         # A page's kernel has no connection until the page's scripts have loaded, which under
-        # a class's load took minutes: until its page connects (or PAGE_CONNECT_TIMEOUT_S has
-        # passed) a handed-out kernel counts as active, so culling never takes it from a page
-        # that is still loading.
+        # a class's load took minutes: until its page connects (notify_connect, however short
+        # the visit) or PAGE_CONNECT_TIMEOUT_S has passed, a handed-out kernel counts as
+        # active, so culling never takes it from a page that is still loading.
         for kernel_id, started in list(self._awaiting_page.items()):
             kernel = self._kernels.get(kernel_id)
             waited = (now - started).total_seconds()

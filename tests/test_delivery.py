@@ -262,11 +262,10 @@ def test_culling_spares_a_kernel_whose_page_has_not_connected_yet():
             kernel.last_activity = utcnow() - timedelta(seconds=30)
             await km.cull_kernels()
             assert kid in km  # no page connected yet: spared
-            km._kernel_connections[kid] = 1  # the page connects ...
-            await km.cull_kernels()
-            km._kernel_connections[kid] = 0  # ... and leaves
+            km.notify_connect(kid)  # the page connects and leaves between two passes: ...
+            km.notify_disconnect(kid)
             kernel.last_activity = utcnow() - timedelta(seconds=30)
-            await km.cull_kernels()
+            await km.cull_kernels()  # ... its kernel is culled once idle, not held 600 s
             for _ in range(100):
                 if kid not in km:
                     break
