@@ -184,7 +184,7 @@ class WarmKernelManager(AsyncMappingKernelManager):
         # a kernel still starting (a class's burst) has no activity yet; jupyter_server's
         # culler would log a traceback for each
         for kernel in list(self._kernels.values()):
-            if getattr(kernel, "last_activity", now) is None:
+            if not kernel.trait_has_value("last_activity"):
                 kernel.last_activity = now
         # A page's kernel has no connection until the page's scripts have loaded, which under
         # a class's load took minutes: until its page connects (notify_connect, however short

@@ -296,3 +296,23 @@ def test_a_page_that_connects_after_edits_gets_the_edited_figure():
     out = subprocess.run([sys.executable, "-c", EDITED_STATE], env=env, check=True,
                          capture_output=True, text=True, timeout=120).stdout
     assert json.loads(out.strip().splitlines()[-1]) == {"y": [5.0, 6.0], "title": "edited"}
+
+
+def test_culling_gives_a_kernel_still_starting_an_activity_time():
+    # under a class's burst a cull pass meets kernels whose start has not finished: they have
+    # no last_activity yet, and jupyter_server's culler logged a traceback for each
+    from rotorlab._server import WarmKernelManager
+
+    async def scenario():
+        km = WarmKernelManager(warm_kernels=0, cull_idle_timeout=60, cull_interval=1)
+        try:
+            kid = await km.start_kernel(kernel_name="python3", path="")
+            kernel = km.get_kernel(kid)
+            del kernel._trait_values["last_activity"]  # as while it is still starting
+            assert not kernel.trait_has_value("last_activity")
+            await km.cull_kernels()
+            assert kernel.trait_has_value("last_activity") and kid in km
+        finally:
+            await km.shutdown_all()
+
+    asyncio.run(scenario())

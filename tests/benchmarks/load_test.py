@@ -833,17 +833,19 @@ class CpuWindow:
 def run(n_students: int, browser, static_files: dict[str, list[str]], timeout_s: float = 300.0,
         settle_timeout_s: float = 240.0, apps: list[str] | None = None,
         cull_idle_timeout: int = CULL_IDLE_TIMEOUT_S,
-        canary_app: str = CANARY_APP) -> dict:  # fmt: skip
+        canary_app: str = CANARY_APP, warm_kernels: int | None = None) -> dict:  # fmt: skip
     """One classroom of n_students and the canary; the result dict (see the module doc)."""
     if not 1 <= n_students <= MAX_STUDENTS:
         raise ValueError(f"students={n_students}: must be 1..{MAX_STUDENTS}")
     notebooks = apps or harness.app_notebooks()
     result: dict = {"students": n_students, "apps": notebooks, "canary_app": canary_app,
-                    "errors": []}  # fmt: skip
+                    "warm_kernels": warm_kernels, "errors": []}  # fmt: skip
     log(f"N={n_students}: starting the server")
     server = harness.launch_server(harness.ARTIFACTS / f"load-test-server-{n_students}.log",
                                    cull_interval=CULL_INTERVAL_S,
                                    cull_idle_timeout=cull_idle_timeout,
+                                   extra_args=(() if warm_kernels is None else
+                                               ("--warm-kernels", str(warm_kernels))),
                                    timeout_s=settle_timeout_s)  # fmt: skip
     # the slider steps (<= 60 s), the culling check (<= cull timeout + 70 s) and shutting
     # down come after the load phase's timeout
@@ -1090,6 +1092,9 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                         metavar="S", help="the server's idle-kernel timeout (default "
                         f"{CULL_IDLE_TIMEOUT_S} s, as rotorlab serve)")  # fmt: skip
     parser.add_argument("--apps", nargs="+", metavar="NAME", help="only these app notebooks")
+    parser.add_argument("--warm-kernels", type=int, default=None, metavar="K",
+                        help="the server's pool of warm kernels (default: rotorlab serve's); "
+                        "a class is served best with one per student, started before it")
     parser.add_argument(
         "--canary-app",
         default=CANARY_APP,
@@ -1131,6 +1136,7 @@ def main(argv: list[str] | None = None) -> int:
                     n, browser, static, timeout_s=args.timeout,
                     settle_timeout_s=args.settle_timeout, apps=args.apps,
                     cull_idle_timeout=args.cull_idle_timeout, canary_app=args.canary_app,
+                    warm_kernels=args.warm_kernels,
                 ))  # fmt: skip
             except Exception as exc:  # noqa: BLE001 - report it, go on with the next size
                 log(f"N={n}: {type(exc).__name__}: {exc}")
