@@ -229,11 +229,12 @@ def open_with_empty_numba_cache(browser, notebook: str = EMPTY_CACHE_APP) -> dic
             try:
                 controls_s = preparing_s = None
                 deadline = time.monotonic() + RENDER_TIMEOUT_S
-                while time.monotonic() < deadline and preparing_s is None:
+                while time.monotonic() < deadline and (preparing_s is None or controls_s is None):
                     state = harness.probe_state(view.page) or {}
                     if state.get("controlsAt") is not None and controls_s is None:
                         controls_s = state["controlsAt"] / 1000
-                    if view.page.query_selector(".rotorlab-preparing") is not None:
+                    if (preparing_s is None
+                            and view.page.query_selector(".rotorlab-preparing") is not None):
                         preparing_s = view.page.evaluate("performance.now()") / 1000
                     time.sleep(0.05)
                 try:
