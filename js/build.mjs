@@ -29,6 +29,29 @@ const withoutMapStyles = {
   },
 };
 
+// The apps work offline: no address of a server on the internet ships in the bundle. plotly.js's
+// configuration has two as defaults: the topojson folder of geo charts (none of ours) and
+// the "send to Chart Studio" target (a modebar button that is off). Both become harmless
+// local values; the build fails if plotly.js stops having them, so an upgrade is looked at.
+const OFFLINE_DEFAULTS = [
+  ["'https://cdn.plot.ly/un/'", "'topojson/'"],
+  ["'https://cloud.plotly.com/newchart'", "''"],
+  ["cdn.plot.ly", "a topojson server"], // the same default, named in its description
+];
+const offlineDefaults = {
+  name: "offline-defaults",
+  setup(build) {
+    build.onLoad({ filter: /plot_api[\\/]plot_config\.js$/ }, (args) => {
+      let contents = readFileSync(args.path, "utf8");
+      for (const [online, local] of OFFLINE_DEFAULTS) {
+        if (!contents.includes(online)) throw new Error(`plot_config.js no longer has ${online}`);
+        contents = contents.replaceAll(online, local);
+      }
+      return { contents, loader: "js" };
+    });
+  },
+};
+
 rmSync(outdir, { recursive: true, force: true });
 mkdirSync(outdir, { recursive: true });
 const result = await esbuild.build({
@@ -43,7 +66,7 @@ const result = await esbuild.build({
   minify: process.env.MINIFY !== "0",
   legalComments: "none",
   banner: { js: `/* rotorlab figure widget; plotly.js v${plotlyVersion} (MIT, Plotly, Inc.), trace types: scatter bar barpolar heatmap scatterpolar table; scatter3d in a chunk */` },
-  plugins: [withoutMapStyles, glsl({ minify: true }), environmentPlugin({ NODE_DEBUG: false })],
+  plugins: [withoutMapStyles, offlineDefaults, glsl({ minify: true }), environmentPlugin({ NODE_DEBUG: false })],
   alias: { regl: "@plotly/regl", stream: "stream-browserify" },
   define: { global: "window", "define.amd": "false" },
   target: "es2020",

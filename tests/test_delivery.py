@@ -316,3 +316,22 @@ def test_culling_gives_a_kernel_still_starting_an_activity_time():
             await km.shutdown_all()
 
     asyncio.run(scenario())
+
+
+# Addresses the figure module may name without ever fetching them: XML namespaces, and links
+# in plotly.js's attribute descriptions and messages (documentation, "get WebGL").
+NAMED_NOT_FETCHED = {"www.w3.org", "plotly.com", "developer.mozilla.org", "github.com",
+                     "get.webgl.org"}
+
+
+def test_the_figure_module_names_no_server_on_the_internet():
+    # the apps work offline: plotly.js's defaults named its CDN (the topojson of geo charts)
+    # and Chart Studio; js/build.mjs replaces both, and any address a plotly.js upgrade
+    # brings in fails here until it is looked at
+    import re
+
+    hosts = set()
+    for path in STATIC.glob("*.js"):
+        hosts |= set(re.findall(r"https?://([A-Za-z0-9.-]+)", path.read_text(encoding="utf-8")))
+    assert hosts - NAMED_NOT_FETCHED == set()
+    assert not any("cdn" in host for host in hosts)
