@@ -15,9 +15,10 @@ the linear layer with numpy and scipy; ``rotorlab.simulate_bearing`` numba), and
 plotly or ipywidgets comes with the core.
 """
 
-import importlib
 import sys
 import types
+
+from ._lazy import lazy_names
 
 __version__ = "0.1.0"
 
@@ -26,8 +27,9 @@ __version__ = "0.1.0"
 # this package and import it first (eagerly it took ~0.9 s, numpy and scipy included, before
 # ``rotorlab serve`` could even start the server); a kernel loads only the layers it uses.
 _NAMES = {
-    # bearing (``bearing`` itself: see _Rotorlab)
+    # bearing (``bearing``, the catalogue function, is also served by _Rotorlab)
     "BallBearing": "bearing",
+    "bearing": "bearing",
     "ball_stiffness": "bearing",
     "bearing_source": "bearing",
     "bearing_stiffness": "bearing",
@@ -78,28 +80,14 @@ _NAMES = {
     "to_mm": "units",
     "to_rpm": "units",
 }
-_SUBMODULES = ("units", "materials", "bearing", "rotor", "linear", "sim", "signal", "examples",
-               "plotting", "ui")
-_SIM_NAMES = {name: ("constant" if name == "constant_speed" else name)
-              for name in ("simulate_bearing", "simulate_rotor", "Spall", "Waviness",
-                           "HousingModel", "SpeedProfile", "runup", "constant_speed")}
-
-
-def __getattr__(name):
-    if name in _SUBMODULES:
-        value = importlib.import_module(f".{name}", __name__)
-    elif name in _NAMES:
-        value = getattr(importlib.import_module(f".{_NAMES[name]}", __name__), name)
-    elif name in _SIM_NAMES:
-        value = getattr(importlib.import_module(".sim", __name__), _SIM_NAMES[name])
-    else:
-        raise AttributeError(f"module 'rotorlab' has no attribute {name!r}")
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_NAMES) | set(_SUBMODULES) | set(_SIM_NAMES))
+# the layers themselves (not ``bearing``, the catalogue function: see _Rotorlab), and the time
+# simulation's names, which load numba
+_NAMES.update({name: f"{name}:" for name in ("units", "materials", "rotor", "linear", "sim",
+                                             "signal", "examples", "plotting", "ui")})
+_NAMES.update({name: "sim" for name in ("simulate_bearing", "simulate_rotor", "Spall",
+                                        "Waviness", "HousingModel", "SpeedProfile", "runup")})
+_NAMES["constant_speed"] = "sim:constant"
+__getattr__, __dir__ = lazy_names(__name__, _NAMES, globals())
 
 
 class _Rotorlab(types.ModuleType):

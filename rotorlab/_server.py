@@ -29,22 +29,19 @@ import asyncio
 import html
 import json
 import os
-import sys
 from collections import OrderedDict
 from pathlib import Path
 
-# jupyter_server's event logger imports jsonschema's format checkers, and the one for IRIs
-# (rfc3987_syntax) compiles a grammar at import: 2.6-3 s of the server's start on this
-# machine, for a format no schema of this server uses. Blocking that one import makes
-# jsonschema skip the "iri" checker (it imports it under suppress(ImportError)).
-sys.modules.setdefault("rfc3987_syntax", None)
+from rotorlab._lazy import skip_iri_grammar
 
-import tornado.web  # noqa: E402 - after the rfc3987_syntax block
-from jupyter_server._tz import utcnow  # noqa: E402 - after the rfc3987_syntax block
-from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager  # noqa: E402 - after the rfc3987_syntax block
-from jupyter_server.utils import url_path_join  # noqa: E402 - after the rfc3987_syntax block
-from traitlets import Integer, Unicode  # noqa: E402 - after the rfc3987_syntax block
-from voila.app import Voila  # noqa: E402 - after the rfc3987_syntax block
+skip_iri_grammar()  # before jupyter_server's imports: 2.6-3 s of the server's start
+
+import tornado.web  # noqa: E402 - after skip_iri_grammar()
+from jupyter_server._tz import utcnow  # noqa: E402 - after skip_iri_grammar()
+from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager  # noqa: E402 - after skip_iri_grammar()
+from jupyter_server.utils import url_path_join  # noqa: E402 - after skip_iri_grammar()
+from traitlets import Integer, Unicode  # noqa: E402 - after skip_iri_grammar()
+from voila.app import Voila  # noqa: E402 - after skip_iri_grammar()
 
 #: Run in every warm kernel before it joins the pool. Building the closed-form apps once
 #: imports their modules and plotly's validators for every trace type they draw (plotly

@@ -144,10 +144,11 @@ def figure_bundle_url() -> str:
 # Imported by Voilà by name, in the server process only (jupyter_server is far too heavy to
 # import for ``rotorlab --version``).
 KERNEL_MANAGER = "rotorlab._server.WarmKernelManager"
-# The JupyterLab extensions a page loads: the widget manager (controls), anywidget (the
-# figures' front end is an anywidget module) and Voilà's own widget manager. Also in the
-# repository's jupyter_config.json, for the Voilà that Binder starts.
+# How long Voilà waits for a cell's output (voila_command says why). Like the allowlist, also
+# in the repository's jupyter_config.json, for the Voilà that Binder starts.
 IOPUB_TIMEOUT_S = 120
+# The JupyterLab extensions a page loads: the widget manager (controls), anywidget (the
+# figures' front end is an anywidget module) and Voilà's own widget manager.
 EXTENSION_ALLOWLIST = ("@jupyter-widgets/jupyterlab-manager", "anywidget",
                        "@voila-dashboards/widgets-manager8")
 DEFAULT_WARM_KERNELS = 2

@@ -77,11 +77,6 @@ const OPERATIONS = {
  * the state is found by the id the Python side gives each figure (`_rotorlab_figure_id`). */
 const FIGURES = new Map();
 
-// for the browser harness (tests/browser): when each edit started and how long plotly.js
-// took over it, ms (the last 100 to 200)
-const STATS = { edits: [] };
-window.rotorlabFigureStats = STATS;
-
 function figureState(model) {
   const id = model.get("_rotorlab_figure_id");
   let state = FIGURES.get(id);
@@ -153,10 +148,7 @@ function render({ model, el }) {
       queue = queue
         .then(async () => {
           await nextTask();
-          const started = performance.now();
           await step(gd);
-          STATS.edits.push([started, performance.now() - started]);
-          if (STATS.edits.length > 200) STATS.edits.splice(0, 100);
         })
         .catch((error) => showError(el, error));
       return queue;

@@ -8,7 +8,7 @@ imports the Hertz figures only): the spectra and run-up figures bring the signal
 scipy.signal (~26 MB and 0.5 s per kernel), which the closed-form apps never draw.
 """
 
-import importlib
+from .._lazy import lazy_names
 
 _BUILDERS = {
     "COLORS": "theme",
@@ -38,15 +38,4 @@ _BUILDERS = {
 }
 
 __all__ = sorted(_BUILDERS)
-
-
-def __getattr__(name: str):
-    if name in _BUILDERS:
-        builder = getattr(importlib.import_module(f".{_BUILDERS[name]}", __name__), name)
-        globals()[name] = builder
-        return builder
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_BUILDERS))
+__getattr__, __dir__ = lazy_names(__name__, _BUILDERS, globals())

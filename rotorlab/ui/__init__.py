@@ -5,7 +5,7 @@ Hertz app only): under Voilà every page view is a new kernel, and an app that n
 simulation should not pay numba's ~70 MB and its import time for the apps that do.
 """
 
-import importlib
+from .._lazy import lazy_names
 
 _APPS = {
     "BearingKinematicsApp": "kinematics_app",
@@ -19,15 +19,4 @@ _APPS = {
 }
 
 __all__ = sorted(_APPS)
-
-
-def __getattr__(name: str):
-    if name in _APPS:
-        app = getattr(importlib.import_module(f".{_APPS[name]}", __name__), name)
-        globals()[name] = app
-        return app
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_APPS))
+__getattr__, __dir__ = lazy_names(__name__, _APPS, globals())

@@ -24,11 +24,12 @@ from __future__ import annotations
 
 import json
 import os
-import sys
 import uuid
 
 import plotly.graph_objects as go
 import traitlets
+
+from .._lazy import skip_iri_grammar
 
 #: Environment variable naming the bundle's URL relative to the Voilà base URL
 #: (``<body data-base-url>``, e.g. ``/voila/``); set by ``rotorlab serve`` and binder/start.
@@ -51,11 +52,9 @@ def loader_module(bundle_path: str) -> str:
 _BUNDLE_PATH = os.environ.get(FIGURE_BUNDLE_ENV, "").strip()
 
 if _BUNDLE_PATH:
-    # In a kernel of rotorlab serve: plotly's FigureWidget imports nbformat, whose jsonschema
-    # compiles the grammar of its IRI format checker (rfc3987_syntax) at import — 1.4 s and
-    # 16 MB in every kernel, for a format no schema here uses. Blocked, jsonschema skips that
-    # one checker (it imports it under suppress(ImportError)); the server does the same.
-    sys.modules.setdefault("rfc3987_syntax", None)
+    # in a kernel of rotorlab serve, before plotly's FigureWidget imports nbformat: 1.4 s and
+    # 16 MB per kernel
+    skip_iri_grammar()
 
     class FigureWidget(go.FigureWidget):
         """plotly's FigureWidget with rotorlab's light front end (see the module doc)."""
