@@ -636,3 +636,10 @@ def _rotor_loop(s0, theta0, t_out, n_sub, minv_f0, kd, cd, gd, pb, pu, unb, tp, 
             housing_acc[i, b, 0] = k1[2 * n + 4 * b + 2]
             housing_acc[i, b, 1] = k1[2 * n + 4 * b + 3]
     return 0
+
+
+# numba's cache is not safe for two processes compiling different specialisations at once
+# (the apps' kernels in a classroom server): every kernel above saves and loads under a lock.
+from ._cache_lock import lock_caches  # noqa: E402 - after the kernels it changes
+
+lock_caches(globals())

@@ -1141,7 +1141,18 @@ def measure_view(context, server: VoilaServer, notebook: str, timeout_s: float =
     """Open notebook in a new tab of context; wait rendered and network-quiet; the view and
     its record (render times, bytes of this view)."""
     view = open_view(context, server.url(notebook), notebook)
-    wait_rendered(view, timeout_s)
+    try:
+        wait_rendered(view, timeout_s)
+    except TimeoutError as exc:
+        # what the student would see and what the server said: the only traces a CI run keeps
+        try:
+            text = page_text(view.page)[-800:]
+        except Exception:  # noqa: BLE001 - a crashed or navigating page
+            text = "(unreadable)"
+        log_tail = "\n".join(server.log().splitlines()[-40:])
+        view.close()
+        raise TimeoutError(f"{exc}\n--- the page shows:\n{text}\n"
+                           f"--- the server's last log lines:\n{log_tail}") from None
     view.meter.wait_quiet(quiet_s, timeout_s=30)
     return view, view_record(view, view.meter.snapshot())
 
