@@ -83,9 +83,9 @@ _NAMES = {
 # the layers themselves (not ``bearing``, the catalogue function: see _Rotorlab), and the time
 # simulation's names, which load numba
 _NAMES.update({name: f"{name}:" for name in ("units", "materials", "rotor", "linear", "sim",
-                                             "signal", "examples", "plotting", "ui")})
+                                             "signal", "examples", "rig", "plotting", "ui")})
 _NAMES.update({name: "sim" for name in ("simulate_bearing", "simulate_rotor", "Spall",
-                                        "Waviness", "HousingModel", "SpeedProfile", "runup")})
+                                        "Waviness", "SpeedProfile", "runup")})
 _NAMES["constant_speed"] = "sim:constant"
 __getattr__, __dir__ = lazy_names(__name__, _NAMES, globals())
 

@@ -14,13 +14,18 @@ class Material:
     Parameters
     ----------
     youngs_modulus : float
-        E in Pa.
+        E, Pa, in [1e-17, 1e13].
     poisson_ratio : float
         ν, dimensionless, in (−1, 0.5).
     density : float
-        ρ in kg/m³.
+        ρ, kg/m³, in [1e-25, 1e5].
     name : str
-        Label for tables and plots.
+        Label for tables and plots (default "").
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
     """
 
     youngs_modulus: float
@@ -37,12 +42,12 @@ class Material:
 
     @property
     def shear_modulus(self) -> float:
-        """G = E / (2(1 + ν)) in Pa."""
+        """Shear modulus G = E / (2(1 + ν)), Pa."""
         return self.youngs_modulus / (2.0 * (1.0 + self.poisson_ratio))
 
     @property
     def plane_strain_modulus(self) -> float:
-        """E / (1 − ν²) in Pa: one body's share of the Hertz contact modulus."""
+        """Plane-strain modulus E / (1 − ν²), Pa: one body's share of the Hertz contact modulus."""
         return self.youngs_modulus / (1.0 - self.poisson_ratio**2)
 
 

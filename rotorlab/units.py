@@ -42,32 +42,135 @@ def _scale(value, factor: float):
 
 
 def rpm(value):
-    """Revolutions per minute -> rad/s."""
+    """Revolutions per minute -> rad/s.
+
+    Parameters
+    ----------
+    value : float or array_like
+        Speed, rpm (real; NaN passes through).
+
+    Returns
+    -------
+    float or ndarray
+        Speed, rad/s: a float for a scalar, a float array otherwise.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number or an array of them (strings, None, booleans and
+        complex numbers are refused).
+    """
     return _scale(value, _RPM)
 
 
 def to_rpm(speed):
-    """rad/s -> revolutions per minute."""
+    """rad/s -> revolutions per minute.
+
+    Parameters
+    ----------
+    speed : float or array_like
+        Speed, rad/s (real; NaN passes through).
+
+    Returns
+    -------
+    float or ndarray
+        Speed, rpm: a float for a scalar, a float array otherwise.
+
+    Raises
+    ------
+    TypeError
+        If ``speed`` is not a real number or an array of them.
+    ValueError
+        If the converted value overflows double precision.
+    """
     return _scale(speed, 1.0 / _RPM)
 
 
 def hz_to_rad_s(frequency_hz):
-    """Hz -> rad/s."""
+    """Hz -> rad/s.
+
+    Parameters
+    ----------
+    frequency_hz : float or array_like
+        Frequency, Hz (real; NaN passes through).
+
+    Returns
+    -------
+    float or ndarray
+        Angular frequency, rad/s: a float for a scalar, a float array otherwise.
+
+    Raises
+    ------
+    TypeError
+        If ``frequency_hz`` is not a real number or an array of them.
+    ValueError
+        If the converted value overflows double precision.
+    """
     return _scale(frequency_hz, 2.0 * math.pi)
 
 
 def rad_s_to_hz(speed):
-    """rad/s -> Hz."""
+    """rad/s -> Hz.
+
+    Parameters
+    ----------
+    speed : float or array_like
+        Angular speed, rad/s (real; NaN passes through).
+
+    Returns
+    -------
+    float or ndarray
+        Frequency, Hz: a float for a scalar, a float array otherwise.
+
+    Raises
+    ------
+    TypeError
+        If ``speed`` is not a real number or an array of them.
+    """
     return _scale(speed, 1.0 / (2.0 * math.pi))
 
 
 def mm(value):
-    """Millimetres -> metres."""
+    """Millimetres -> metres.
+
+    Parameters
+    ----------
+    value : float or array_like
+        Length, mm (real; NaN passes through).
+
+    Returns
+    -------
+    float or ndarray
+        Length, m: a float for a scalar, a float array otherwise.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number or an array of them.
+    """
     return _scale(value, 1e-3)
 
 
 def to_mm(value):
-    """Metres -> millimetres."""
+    """Metres -> millimetres.
+
+    Parameters
+    ----------
+    value : float or array_like
+        Length, m (real; NaN passes through).
+
+    Returns
+    -------
+    float or ndarray
+        Length, mm: a float for a scalar, a float array otherwise.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number or an array of them.
+    ValueError
+        If the converted value overflows double precision.
+    """
     return _scale(value, 1e3)
 
 

@@ -65,6 +65,31 @@ def test_it_agrees_with_the_full_pitch_varying_compliance():
         assert s.peak_to_peak[i] == pytest.approx(full, abs=0.02e-6)
 
 
+@pytest.mark.parametrize("name, clearance", [("6206", 20e-6), ("6206", 45e-6), ("6002", 0.0),
+                                             ("6206", -5e-6)])
+def test_one_clearance_is_the_full_pitch_varying_compliance(name, clearance):
+    # the point the load app shows for the current clearance, on another bearing and under
+    # preload too
+    b = rl.bearing(name, clearance=clearance)
+    full = rl.varying_compliance(b, 1000.0, n_angles=96).peak_to_peak
+    s = clearance_sweep(b, 1000.0, [b.clearance])
+    # the two symmetric positions are the extremes away from the sign changes; close to one
+    # the 3-point sampling may miss a few nm (1 % of the curve's scale of ~1 µm)
+    assert s.peak_to_peak[0] <= full * (1 + 1e-9) + 1e-15
+    assert s.peak_to_peak[0] == pytest.approx(full, abs=0.02e-6)
+    n_min, n_max = s.n_loaded[0]
+    assert n_max - n_min in (0, 1)
+
+
+def test_it_is_non_monotonic_and_the_loaded_balls_step_down():
+    s = clearance_sweep(B, 1000.0, np.arange(0.0, 61e-6, 2.5e-6))
+    d = np.diff(s.peak_to_peak)
+    assert np.any(d > 0) and np.any(d < 0)
+    # the fewest loaded balls never rise with clearance, and fall from 4 to 2
+    assert np.all(np.diff(s.n_loaded[:, 0]) <= 0)
+    assert s.n_loaded[0, 0] == 4 and s.n_loaded[-1, 0] == 2
+
+
 def test_limits():
     # unloaded inside the clearance: the ring rests centred, no ball loaded, no motion
     free = clearance_sweep(B, 0.0, [0.0, 40e-6])
@@ -94,3 +119,16 @@ def test_bad_arguments_are_named():
         clearance_sweep(B, 1.0, [0.0, -5e-3])  # beyond −0.1·D
     with pytest.raises(ValueError, match="n_offsets"):
         clearance_sweep(B, 1.0, [0.0], n_offsets=1)
+
+
+def test_a_load_beyond_hertz_theory_is_refused_as_in_load_distribution():
+    # the same range as load_distribution: past max_load a ball would be crushed far outside
+    # Hertz theory, and the sweep would give a number that means nothing
+    from rotorlab.bearing.load import max_load
+
+    b = rl.bearing("6206")
+    limit = max_load(b)
+    with pytest.raises(ValueError, match=r"radial_load=.* must lie in \[0, "):
+        clearance_sweep(b, 1.01 * limit, [b.clearance])
+    with pytest.raises(ValueError, match=r"axial_load=.* must lie in \[0, "):
+        clearance_sweep(b, 100.0, [b.clearance], axial_load=1.01 * limit)

@@ -15,12 +15,12 @@ import rotorlab as rl
 from rotorlab.plotting.spectra import (
     FAMILIES,
     amplitude_spectrum_figure,
-    anti_alias_decimate,
-    defect_spectra,
     display_decimate,
     envelope_spectrum_figure,
     time_signal_figure,
 )
+from rotorlab.signal import anti_alias_decimate
+from rotorlab.signal.defect_analysis import defect_spectra
 from rotorlab.sim import Spall, simulate_bearing
 from rotorlab.ui.defect_app import THESIS_PRESET, DefectSpectraApp
 

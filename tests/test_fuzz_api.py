@@ -13,6 +13,7 @@ zero on the way) either: :func:`outcome` turns those into errors. Runs are deter
 are marked ``slow``.
 """
 
+import dataclasses
 import math
 import os
 import warnings
@@ -23,7 +24,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import rotorlab as rl
-from rotorlab import examples
+from rotorlab import examples, rig
 from rotorlab import signal as rs
 
 ALLOWED = (ValueError, TypeError)
@@ -494,8 +495,10 @@ def test_supports(node, k, c, kc, m, angle, kind, load):
         finite=lambda b: [b.stiffness, b.damping],
     )
     outcome(lambda: rl.Joint(kind, node), SUPPORT_NAMES)
-    if lb is not None:
-        outcome(lambda: rl.Housing(lb, m, k, k, c, c), SUPPORT_NAMES)
+    housing = outcome(lambda: rl.Housing(m, k, k, c, c), SUPPORT_NAMES)
+    outcome(lambda: rl.Housing.with_damping_ratio(m, k, k, c), SUPPORT_NAMES + ("ratio",))
+    if lb is not None and housing is not None:
+        outcome(lambda: rl.LinearBearing(node, k, housing=housing), SUPPORT_NAMES)
     outcome(lambda: rl.Belt(node, k, angle, c, pull=m).static_force, SUPPORT_NAMES)
     bb = outcome(
         lambda: rl.BallBearingSupport(node, B, load=load, tilt_stiffness=k, damping=c),
@@ -900,7 +903,7 @@ def test_simulation_inputs(start, stop, duration, times, place, width, depth, or
         lambda: rl.sim.Waviness(place, orders, (1e-6,) * len(orders)),
         ("place", "orders", "amplitudes", "phases"),
     )
-    outcome(lambda: rl.sim.HousingModel(width, start, stop, depth), ("mass", "kx", "ky", "cx"))
+    outcome(lambda: rl.Housing(width, start, stop, depth), ("mass", "kxx", "kyy", "cxx"))
 
 
 # ------------------------------------------------------------------ signal processing
@@ -1090,8 +1093,8 @@ def test_stft_campbell(x, speed, nperseg, fmax):
     overhang=num(0.0, 0.5),
 )
 def test_examples_and_rig_helpers(mass, phase, force, speed, n, kyy, overhang):
-    outcome(lambda: examples.rig_unbalance(mass, phase=phase), ("mass", "phase"))
-    outcome(lambda: examples.rig_motor(force, speed), ("force", "speed"))
+    outcome(lambda: rig.rig_unbalance(mass, phase=phase), ("mass", "phase"))
+    outcome(lambda: rig.rig_motor(force, speed), ("force", "speed"))
     outcome(lambda: examples.jeffcott(mass=mass).critical_speeds, "mass")
     outcome(lambda: examples.friswell_two_disc(n, kyy).mass, ("n_elements", "kyy"))
     outcome(
@@ -1110,7 +1113,7 @@ def test_examples_and_rig_helpers(mass, phase, force, speed, n, kyy, overhang):
 )
 def test_thesis_rig(variant, value, name):
     outcome(
-        lambda: examples.thesis_rig(variant, **{name: value})[0].mass,
+        lambda: rig.thesis_rig(variant, **{name: value})[0].mass,
         ("variant", name, "rig parameters", "did not converge", "clearance", "load"),
     )
 
@@ -1171,9 +1174,8 @@ _BALL_ROTOR = rl.Rotor(
 @given(
     housings=st.one_of(
         st.none(),
-        st.sampled_from(SPECIAL),
-        st.tuples(num(1e5, 1e10), num(1e5, 1e10)).map(lambda k: {0: k, 3: k}),
-        st.tuples(num(1e5, 1e10), num(1e5, 1e10), num(0.0, 10.0)).map(lambda k: {0: k}),
+        st.tuples(num(1e5, 1e10), num(1e5, 1e10)).map(lambda k: {0: (*k, 1.0), 3: (*k, 1.0)}),
+        st.tuples(num(1e5, 1e10), num(1e5, 1e10), num(1e-3, 10.0)).map(lambda k: {0: k}),
     ),
     extra=st.one_of(st.none(), st.sampled_from(SPECIAL_ARRAYS)),
     max_iter=integer(1, 100),
@@ -1181,14 +1183,16 @@ _BALL_ROTOR = rl.Rotor(
     cutoff=num(10.0, 1e4),
 )
 def test_ball_bearing_statics_and_reduction(housings, extra, max_iter, nodes, cutoff):
-    outcome(
-        lambda: (
-            rl.linearise_ball_bearings(_BALL_ROTOR, extra, housings=housings, max_iter=max_iter)
-            .supports[0]
-            .load
-        ),
-        ("housings", "extra_loads", "max_iter", "did not converge", "radial_load", "rotor"),
-    )
+    rotor = outcome(lambda: _BALL_ROTOR.with_supports([
+        dataclasses.replace(s, housing=rl.Housing(m, kx, ky)) if (housings or {}).get(s.node)
+        else s for s in _BALL_ROTOR.supports
+        for kx, ky, m in [(housings or {}).get(s.node, (1.0, 1.0, 1.0))]]),
+        ("mass", "kxx", "kyy"))
+    if rotor is not None:
+        outcome(
+            lambda: rl.linearise_ball_bearings(rotor, extra, max_iter=max_iter).supports[0].load,
+            ("extra_loads", "max_iter", "did not converge", "radial_load", "rotor"),
+        )
     outcome(
         lambda: rl.sim.craig_bampton(_BALL_ROTOR.with_supports([]), nodes, cutoff).K,
         ("bearing_nodes", "cutoff_hz", "bearing node", "rigid body"),

@@ -13,7 +13,7 @@ import rotorlab as rl
 
 def test_6206_is_the_thesis_bearing():
     b = rl.bearing("6206")
-    # NOTES.md / thesis Tables 4.1 and 4.6
+    # thesis Tables 4.1 and 4.6 (docs/thesis-errata.md, E26)
     assert b.n_balls == 9
     assert b.ball_diameter == pytest.approx(9.96e-3)
     assert b.pitch_diameter == pytest.approx(46e-3)

@@ -11,6 +11,7 @@ import pytest
 
 import rotorlab as rl
 from rotorlab import examples
+from rotorlab.examples import overhung_rotor_any_overhang
 from rotorlab.plotting.rotor import (
     campbell_figure,
     mode_shape_2d_figure,
@@ -19,8 +20,6 @@ from rotorlab.plotting.rotor import (
 from rotorlab.ui.gyroscopic_app import (
     GyroscopicApp,
     cantilever_fe,
-    closed_form,
-    overhung_rotor,
     parse_orders,
     single_threaded_blas,
 )
@@ -52,7 +51,7 @@ def test_app_builds_with_campbell_criticals_and_mode_shape(app):
 
 def test_default_app_rotor_is_the_example_rotor():
     # same mesh and matrices as rotorlab.examples.overhung_rotor without damping
-    a = rl.modal(overhung_rotor(), 500.0, 6).frequencies_hz
+    a = rl.modal(overhung_rotor_any_overhang(), 500.0, 6).frequencies_hz
     b = rl.modal(examples.overhung_rotor(bearing_damping=0.0), 500.0, 6).frequencies_hz
     np.testing.assert_allclose(a, b, rtol=1e-10)
 
@@ -120,11 +119,12 @@ def test_closed_form_row_matches_fe_of_same_idealisation(app):
 
 
 def test_closed_form_helpers_and_parse_orders():
-    disc = rl.Disc.from_geometry(1, 0.25, 0.02, 0.0, examples.BENCH_STEEL)
-    od = closed_form(0.15, disc)
-    ref = examples.overhung_disc(length=0.15)
-    assert od.stiffness == pytest.approx(ref.stiffness)
-    m = rl.modal(cantilever_fe(0.15, disc), 1000.0)
+    rotor = overhung_rotor_any_overhang()
+    od = examples.overhung_disc(length=0.15)
+    disc = rotor.discs[0]
+    assert (od.mass, od.polar_inertia, od.diametral_inertia) == (
+        disc.mass, disc.polar_inertia, disc.diametral_inertia)
+    m = rl.modal(cantilever_fe(0.15, disc, rotor.shaft[-1]), 1000.0)
     fw, bw = od.frequencies(1000.0)
     fe = np.sort(m.frequencies_hz) * 2 * math.pi
     np.testing.assert_allclose(fe, np.sort(np.r_[fw, bw]), rtol=1e-6)
@@ -135,16 +135,83 @@ def test_closed_form_helpers_and_parse_orders():
             parse_orders(bad)
 
 
+def test_closed_form_campbell_diagram_meets_its_analytic_limits():
+    od = examples.overhung_disc(length=0.15)
+    (k11, k12), (_, k22) = od.stiffness
+    m, i_d = od.mass, od.diametral_inertia
+    # at rest (or without polar inertia at any speed) the quartic is the 2-DOF eigenproblem
+    # det(K − ω² diag(m, I_d)) = 0, a quadratic in ω²
+    b, c = m * k22 + i_d * k11, k11 * k22 - k12**2
+    root = math.sqrt(b * b - 4 * m * i_d * c)
+    at_rest = np.sqrt([(b - root) / (2 * m * i_d), (b + root) / (2 * m * i_d)]) / (2 * math.pi)
+    speeds = np.array([0.0, 500.0, 2000.0])
+    fw, bw = od.frequencies_hz(speeds)
+    assert fw.shape == bw.shape == (3, 2)
+    np.testing.assert_allclose(fw[0], at_rest, rtol=1e-12)
+    np.testing.assert_allclose(bw[0], at_rest, rtol=1e-12)
+    no_spin = rl.OverhungDisc(od.length, od.bending_stiffness, m, 0.0, i_d)
+    fw0, bw0 = no_spin.frequencies_hz(speeds)
+    np.testing.assert_allclose(fw0, np.tile(at_rest, (3, 1)), rtol=1e-12)
+    np.testing.assert_allclose(bw0, np.tile(at_rest, (3, 1)), rtol=1e-12)
+    # spin stiffens forward whirl and softens backward whirl; one speed is one row
+    assert np.all(np.diff(fw, axis=0) > 0) and np.all(np.diff(bw, axis=0) < 0)
+    one_fw, one_bw = od.frequencies_hz(500.0)
+    np.testing.assert_array_equal(one_fw[0], fw[1])
+    np.testing.assert_array_equal(one_bw[0] * 2 * math.pi, od.frequencies(500.0)[1])
+    # a slender disc (I_d → 0) leaves the point mass on a cantilever, √(3EI/(mL³))
+    point = rl.OverhungDisc(od.length, od.bending_stiffness, m, 0.0, 1e-12 * i_d)
+    expected = math.sqrt(3 * od.bending_stiffness / (m * od.length**3)) / (2 * math.pi)
+    assert point.frequencies_hz(0.0)[0][0, 0] == pytest.approx(expected, rel=1e-9)
+    for bad, match in ((-1.0, "speeds contains -1 rad/s"), ([math.nan], "speeds contains nan"),
+                       ([[1.0]], "1-D"), (2e7, r"speeds contains 2e\+07 rad/s")):
+        with pytest.raises(ValueError, match=match):
+            od.frequencies_hz(bad)
+    with pytest.raises(TypeError, match="speeds must be an array"):
+        od.frequencies_hz("fast")
+
+
+def test_rotor_for_any_overhang_on_pins_and_refusals():
+    pinned = overhung_rotor_any_overhang(0.2, rigid_bearings=True)
+    assert [type(s).__name__ for s in pinned.supports] == ["Joint", "Joint"]
+    assert [s.node for s in pinned.supports] == [pinned.node_at(0.05), pinned.node_at(0.35)]
+    soft = rl.modal(overhung_rotor_any_overhang(0.2, bearing_stiffness=1e7), 0.0, 2)
+    rigid = rl.modal(pinned, 0.0, 2)
+    assert soft.frequencies_hz[0] < rigid.frequencies_hz[0]  # bearings yield
+    with pytest.raises(ValueError, match="overhang=-0.1 m"):
+        overhung_rotor_any_overhang(-0.1)
+    with pytest.raises(TypeError, match="rigid_bearings must be True or False"):
+        overhung_rotor_any_overhang(0.1, rigid_bearings=1)
+
+
+def test_critical_speeds_of_other_orders_are_the_crossings_campbell_finds():
+    rotor = overhung_rotor_any_overhang()
+    speeds = np.linspace(0.0, rl.rpm(20000), 41)
+    cb = rl.campbell(rotor, speeds, 6, orders=(1.0, 2.0))
+    assert cb.critical_speeds_of((1.0, 2.0)) == list(cb.critical_speeds)
+    assert cb.critical_speeds_of(2.0) == cb.criticals(2.0)
+    third = cb.critical_speeds_of((1.0, 3.0))
+    direct = rl.campbell(rotor, speeds, 6, orders=(3.0,)).critical_speeds
+    assert third == cb.criticals(1.0) + list(direct) and direct
+    # at each crossing the branch (linear between the speeds) meets the order line
+    for c in third:
+        assert c.frequency_hz == pytest.approx(c.order * c.speed / (2 * math.pi), rel=1e-12)
+        f = np.interp(c.speed, cb.speeds, cb.frequencies_hz[:, c.branch])
+        assert f == pytest.approx(c.frequency_hz, rel=1e-9)
+    for bad in (0.0, -1.0, math.nan):
+        with pytest.raises(ValueError, match="order="):
+            cb.critical_speeds_of((1.0, bad))
+
+
 def test_any_overhang_gets_nodes_at_bearings_and_disc():
     for overhang in (0.025, 0.1, 0.137, 0.4):
-        r = overhung_rotor(overhang)
+        r = overhung_rotor_any_overhang(overhang)
         assert r.node_at(0.05) >= 0 and r.node_at(0.35) >= 0
         assert r.discs[0].node == r.n_nodes - 1
         assert r.length == pytest.approx(0.35 + overhang)
 
 
 def test_single_threaded_blas_restores_and_changes_nothing_numerically():
-    rotor = overhung_rotor()
+    rotor = overhung_rotor_any_overhang()
     speeds = np.linspace(0.0, 2000.0, 11)
     a = rl.campbell(rotor, speeds, 4).frequencies_hz
     with single_threaded_blas():

@@ -1,6 +1,7 @@
 """The architecture's layers, enforced: nothing below plotting imports plotly or ipywidgets,
-the computational layers never import the layers below them, and importing rotorlab stays
-light (no plotly, ipywidgets or numba at import)."""
+every module imports only the layers above it (docs/architecture.md), plotting and ui use no
+private name of another layer, ui does no linear algebra of its own, and importing rotorlab
+stays light (no plotly, ipywidgets or numba at import)."""
 
 import ast
 import subprocess
@@ -11,16 +12,39 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "rotorlab"
 GUI = {"plotly", "ipywidgets", "IPython", "anywidget"}
-# a layer may import only from layers above it (architecture.md)
+#: docs/architecture.md: bearing → rotor → linear | sim → signal → plotting → ui, the
+#: canonical models (examples, and the thesis rig) between the analyses and the layers that
+#: only read results
+LAYERS = ("bearing", "rotor", "linear", "sim", "signal", "plotting", "ui")
+#: the package's own foundation at the top level: used by every layer, using none
+FOUNDATION = ("units", "_validate", "_blas", "_dsp", "_lazy", "materials")
+#: the entry points that put the layers together: the curated re-exports of ``rotorlab``
+#: (lazy, by name), the console script and the app server; they may import any layer
+ENTRY_POINTS = ("__init__", "cli", "_server")
+_BELOW_EXAMPLES = {"signal", "plotting", "ui"}
+#: the canonical models: textbook rotors (examples) and the thesis rig (rig), independent of
+#: each other
+MODELS = {"examples", "rig"}
+_ENTRY = set(ENTRY_POINTS)
+# a layer may import only from layers above it (docs/architecture.md); linear and sim sit side by
+# side (both analyse the rotor model), so neither imports the other
 FORBIDDEN = {
-    "bearing": {"rotor", "linear", "sim", "signal", "plotting", "ui"},
-    "rotor": {"linear", "sim", "signal", "plotting", "ui"},
-    "linear": {"sim", "signal", "plotting", "ui"},
-    "plotting": {"ui"},
+    **{name: set(LAYERS) | MODELS | _ENTRY for name in FOUNDATION},
+    "bearing": {"rotor", "linear", "sim", "signal", "plotting", "ui"} | MODELS | _ENTRY,
+    "rotor": {"linear", "sim", "signal", "plotting", "ui"} | MODELS | _ENTRY,
+    "linear": {"sim", "signal", "plotting", "ui"} | MODELS | _ENTRY,
+    "sim": {"linear", "signal", "plotting", "ui"} | MODELS | _ENTRY,
+    **{name: _BELOW_EXAMPLES | (MODELS - {name}) | _ENTRY for name in MODELS},
+    "signal": {"plotting", "ui"} | _ENTRY,
+    "plotting": {"ui"} | _ENTRY,
+    "ui": _ENTRY,
+    **{name: set() for name in ENTRY_POINTS},
 }
 
 
 def imported_modules(path: Path):
+    """(module, level) of every import in ``path``; ``from pkg import name`` yields
+    ``pkg.name`` too, since the name may be a module (``from .. import examples``)."""
     tree = ast.parse(path.read_text(encoding="utf-8"))
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
@@ -28,11 +52,14 @@ def imported_modules(path: Path):
                 yield alias.name, 0
         elif isinstance(node, ast.ImportFrom):
             yield node.module or "", node.level
+            for alias in node.names:
+                yield ".".join(filter(None, (node.module, alias.name))), node.level
 
 
 def layer_of(path: Path) -> str:
+    """The subpackage of a module inside one, else the top-level module's own name."""
     rel = path.relative_to(PACKAGE).parts
-    return rel[0] if len(rel) > 1 else ""
+    return rel[0] if len(rel) > 1 else path.stem
 
 
 def resolve(path: Path, module: str, level: int) -> str:
@@ -44,9 +71,15 @@ def resolve(path: Path, module: str, level: int) -> str:
 
 
 SOURCES = sorted(PACKAGE.rglob("*.py"))
+_IDS = {"ids": lambda p: str(p.relative_to(PACKAGE))}
 
 
-@pytest.mark.parametrize("path", SOURCES, ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_every_module_belongs_to_a_layer():
+    # a new subpackage or top-level module must be given its place in FORBIDDEN
+    assert {layer_of(p) for p in SOURCES} <= set(FORBIDDEN)
+
+
+@pytest.mark.parametrize("path", SOURCES, **_IDS)
 def test_layers(path):
     layer = layer_of(path)
     for module, level in imported_modules(path):
@@ -58,9 +91,116 @@ def test_layers(path):
             assert top != "ipywidgets", f"{path.name} imports ipywidgets: widgets belong in ui"
         if absolute.startswith("rotorlab."):
             target = absolute.split(".")[1]
-            assert target not in FORBIDDEN.get(layer, set()), (
+            assert target not in FORBIDDEN[layer], (
                 f"{path.relative_to(PACKAGE)} imports {absolute}: layer {layer!r} may not use "
                 f"layer {target!r}")
+
+
+def test_the_rows_follow_the_architecture():
+    # each layer is forbidden every layer below it and none itself, so the table cannot
+    # drift from the picture
+    order = {name: i for i, name in enumerate(("bearing", "rotor", "linear", "signal",
+                                                "plotting", "ui"))}
+    order["sim"] = order["linear"]
+    for upper, i in order.items():
+        below = {lower for lower, j in order.items() if j > i}
+        assert below <= FORBIDDEN[upper], upper
+        assert upper not in FORBIDDEN[upper]
+    assert "sim" in FORBIDDEN["linear"] and "linear" in FORBIDDEN["sim"]
+    # the canonical models are built from the model layers and the analyses
+    for layer in ("bearing", "rotor", "linear", "sim"):
+        assert MODELS <= FORBIDDEN[layer], layer
+
+
+#: the top-level helper modules every layer shares (argument checks, BLAS threads, the
+#: anti-aliasing filter, lazy exports): private to the package, public to its layers
+SHARED_PRIVATE = {"rotorlab._validate", "rotorlab._blas", "rotorlab._dsp", "rotorlab._lazy"}
+
+
+def private_imports(path: Path, source: str) -> list[str]:
+    """Each name or module with a leading underscore that ``source`` (the text of the module
+    at ``path``) imports from another subpackage of rotorlab, as 'rotorlab.x._y'."""
+    layer = layer_of(path)
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.ImportFrom):
+            base = resolve(path, node.module or "", node.level)
+            names = [".".join(filter(None, (base, alias.name))) for alias in node.names]
+        elif isinstance(node, ast.Import):
+            names = [alias.name for alias in node.names]
+        else:
+            continue
+        for full in names:
+            parts = full.split(".")
+            if parts[0] != "rotorlab" or len(parts) < 2 or parts[1] == layer:
+                continue
+            if any(full == shared or full.startswith(shared + ".") for shared in SHARED_PRIVATE):
+                continue
+            if any(part.startswith("_") for part in parts[1:]):
+                found.append(full)
+    return found
+
+
+PRESENTATION = [p for p in SOURCES if layer_of(p) in ("plotting", "ui")]
+
+
+@pytest.mark.parametrize("path", PRESENTATION, **_IDS)
+def test_plotting_and_ui_use_no_private_name_of_another_layer(path):
+    # a private name (_critical_speeds, sim._kernels, ...) may change under its layer at any
+    # time: what plotting and ui need from a layer is part of its public interface
+    found = private_imports(path, path.read_text(encoding="utf-8"))
+    assert not found, f"{path.relative_to(PACKAGE)} imports the private {found}"
+
+
+def test_the_private_name_check_can_fail():
+    source = ("from ..linear.campbell import _critical_speeds, CampbellResult\n"
+              "from ..sim import _kernels\nimport rotorlab.linear._common\n"
+              "from .. import _validate\nfrom .theme import _private\n")
+    found = private_imports(PACKAGE / "plotting" / "probe.py", source)
+    assert found == ["rotorlab.linear.campbell._critical_speeds", "rotorlab.sim._kernels",
+                     "rotorlab.linear._common"]
+
+
+#: what "linear algebra" means here: the numpy and scipy linear-algebra namespaces
+LINALG_MODULES = ("numpy.linalg", "scipy.linalg", "scipy.sparse.linalg")
+
+
+def linear_algebra_uses(source: str) -> list[str]:
+    """Each import of a linear-algebra module and each ``<anything>.linalg`` attribute in
+    ``source`` (``np.linalg.svd``, ``numpy.linalg.norm``, ``sla.eigh`` after ``import
+    scipy.linalg as sla``), as text with its line."""
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Import):
+            found += [f"{node.lineno}: import {a.name}" for a in node.names
+                      if a.name.startswith(LINALG_MODULES)]
+        elif isinstance(node, ast.ImportFrom):
+            module = node.module or ""
+            if module.startswith(LINALG_MODULES) or any(
+                    f"{module}.{a.name}".startswith(LINALG_MODULES) for a in node.names):
+                found.append(f"{node.lineno}: from {module} import "
+                             + ", ".join(a.name for a in node.names))
+        elif isinstance(node, ast.Attribute) and node.attr == "linalg":
+            found.append(f"{node.lineno}: {ast.unparse(node)}")
+    return found
+
+
+UI = [p for p in SOURCES if layer_of(p) == "ui"]
+
+
+@pytest.mark.parametrize("path", UI, **_IDS)
+def test_ui_does_no_linear_algebra_of_its_own(path):
+    # ui turns controls into calls of the library and results into figures and text; a
+    # decomposition there is an analysis the library lacks (and that no test of it checks)
+    uses = linear_algebra_uses(path.read_text(encoding="utf-8"))
+    assert not uses, f"{path.relative_to(PACKAGE)} does linear algebra: {uses}"
+
+
+def test_the_linear_algebra_check_can_fail():
+    source = ("import numpy as np\nimport scipy.linalg as sla\nfrom numpy import linalg\n"
+              "from scipy.linalg import eigh\nu = np.linalg.svd(a)\n")
+    assert [u.split(":")[0] for u in linear_algebra_uses(source)] == ["2", "3", "4", "5"]
+    assert linear_algebra_uses("import numpy as np\nx = np.dot(a, b)\n") == []
 
 
 def test_import_is_light_and_has_no_side_effects(tmp_path):

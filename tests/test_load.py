@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 from scipy import integrate
 
 import rotorlab as rl
+from rotorlab.bearing.stiffness import stiffness_over_pitch, zero_round_off
 
 
 def many_balls(n_balls=200, clearance=0.0):
@@ -36,9 +37,13 @@ def test_stribeck_number_for_zero_clearance():
     # (Stribeck). With 200 balls the discrete bearing is within 0.1 % of the integral.
     assert sjovall_jr(0.5) == pytest.approx(0.2288, abs=5e-5)
     b = many_balls(200)
-    ld = rl.load_distribution(b, 2000.0)
-    assert ld.max_ball_load * b.n_balls / 2000.0 == pytest.approx(1 / sjovall_jr(0.5), rel=1e-3)
+    ld = rl.load_distribution(b, 2000.0, load_angle=0.7)
+    assert ld.stribeck_number == pytest.approx(ld.max_ball_load * b.n_balls / 2000.0, rel=1e-14)
+    assert ld.stribeck_number == pytest.approx(1 / sjovall_jr(0.5), rel=1e-3)
     assert ld.load_distribution_factor == pytest.approx(0.5, abs=1e-12)
+    # no radial load: the number is undefined, and says so rather than dividing by zero
+    pure_axial = rl.load_distribution(rl.bearing("6206"), 0.0, axial_load=500.0)
+    assert pure_axial.stribeck_number == math.inf
 
 
 @pytest.mark.parametrize("clearance", [5e-6, 20e-6, -5e-6])
@@ -196,6 +201,117 @@ def test_load_zone_under_combined_load_covers_the_loaded_balls():
     assert rl.load_distribution(b, 1000.0, axial_load=1000.0).load_zone_half_angle == math.pi
 
 
+@pytest.mark.parametrize("clearance", [-8e-6, 0.0, 40e-6])
+@pytest.mark.parametrize("axial", [0.0, 100.0, 300.0])
+def test_load_zone_with_axial_load_contains_exactly_the_loaded_balls(clearance, axial):
+    b = rl.bearing("6206", clearance=clearance)
+    for cage in np.linspace(0.0, 0.7, 6):
+        ld = rl.load_distribution(b, 1000.0, axial_load=axial, cage_angle=cage)
+        half = ld.load_zone_half_angle
+        centre = math.atan2(ld.displacement[1], ld.displacement[0])
+        phi = np.angle(np.exp(1j * (ld.ball_angles - centre)))
+        np.testing.assert_array_equal(np.abs(phi) < half, ld.loads > 0)
+
+
+# --- shortcuts of the stiffness: turned, over a pitch at once, round-off cleared -------------
+
+def test_rotated_stiffness_is_the_stiffness_under_the_turned_load():
+    # invariant: the bearing is axisymmetric but for the balls, so turning the load and the
+    # cage together turns the equilibrium and its stiffness (tilt included) rigidly
+    b = rl.bearing("6206")
+    ref = rl.bearing_stiffness(b, 800.0, axial_load=150.0, load_angle=-0.5 * math.pi,
+                               n_angles=8, include_tilt=True)
+    for angle in (0.4, 2.0, -2.9):
+        turned = ref.rotated(angle)
+        direct = rl.bearing_stiffness(b, 800.0, axial_load=150.0,
+                                      load_angle=-0.5 * math.pi + angle,
+                                      cage_angle=float(turned.cage_angles[0]), n_angles=8,
+                                      include_tilt=True)
+        scale = np.abs(direct.matrix).max()
+        np.testing.assert_allclose(turned.radial_vs_angle, direct.radial_vs_angle,
+                                   atol=1e-12 * scale)
+        np.testing.assert_allclose(turned.radial, direct.radial, atol=1e-12 * scale)
+        np.testing.assert_allclose(turned.matrix, direct.matrix, atol=1e-12 * scale)
+        tilt_scale = np.abs(direct.tilt).max()
+        np.testing.assert_allclose(turned.tilt, direct.tilt, atol=1e-11 * tilt_scale)
+        np.testing.assert_allclose(turned.displacements, direct.displacements, atol=1e-15)
+        np.testing.assert_allclose(turned.load, direct.load, atol=1e-9)
+        assert turned.variation == pytest.approx(direct.variation, rel=1e-9)
+    assert ref.rotated(0.0).matrix.tolist() == ref.matrix.tolist()
+    with pytest.raises(ValueError, match="angle=inf rad"):
+        ref.rotated(math.inf)
+
+
+@pytest.mark.parametrize("clearance, radial, axial", [(40e-6, 1000.0, 0.0), (0.0, 3000.0, 200.0),
+                                                    (-5e-6, 0.0, 0.0), (40e-6, 0.0, 300.0)])
+def test_stiffness_over_pitch_is_bearing_stiffness(clearance, radial, axial):
+    b = rl.bearing("6206", clearance=clearance)
+    fast = stiffness_over_pitch(b, radial, axial_load=axial, n_angles=20, cage_angle=0.1)
+    direct = rl.bearing_stiffness(b, radial, axial_load=axial, n_angles=20, cage_angle=0.1)
+    scale = np.abs(direct.matrix).max()
+    np.testing.assert_array_equal(fast.cage_angles, direct.cage_angles)
+    np.testing.assert_allclose(fast.radial_vs_angle, direct.radial_vs_angle, atol=1e-12 * scale)
+    np.testing.assert_allclose(fast.matrix, direct.matrix, atol=1e-12 * scale)
+    np.testing.assert_allclose(fast.displacements, direct.displacements, atol=1e-15)
+    np.testing.assert_allclose(fast.load, direct.load, atol=1e-9)
+    assert not fast.cage_averaged and fast.tilt is None
+
+
+def test_stiffness_over_pitch_refuses_what_bearing_stiffness_refuses():
+    b = rl.bearing("6206")
+    for call in (stiffness_over_pitch, rl.bearing_stiffness):
+        with pytest.raises(ValueError, match="no ball touches"):
+            call(b, 0.0)
+        with pytest.raises(ValueError, match="radial_load=-1 N"):
+            call(b, -1.0)
+        with pytest.raises(ValueError, match=r"axial_load=1e\+09 N: it must lie in \[0, "):
+            call(b, 1.0, axial_load=1e9)
+        with pytest.raises(ValueError, match="n_angles=0"):
+            call(b, 1.0, n_angles=0)
+        with pytest.raises(TypeError, match="n_angles must be an integer"):
+            call(b, 1.0, n_angles=2.0)
+    with pytest.raises(TypeError, match="bearing must be a BallBearing"):
+        stiffness_over_pitch("6206", 1000.0)
+    with pytest.raises(ValueError, match="load_angle=nan rad"):
+        stiffness_over_pitch(b, 1000.0, load_angle=math.nan)
+
+
+def test_mean_radial_is_the_cage_averaged_stiffness():
+    b = rl.bearing("6206")
+    each = rl.bearing_stiffness(b, 1000.0, n_angles=12)
+    averaged = rl.bearing_stiffness(b, 1000.0, n_angles=12, cage_averaged=True)
+    np.testing.assert_array_equal(each.mean_radial, averaged.radial)
+    np.testing.assert_array_equal(averaged.mean_radial, averaged.radial)
+
+
+def test_zero_round_off_clears_what_symmetry_cancels():
+    b = rl.bearing("6206")
+    # a ball right under the load along −y: the ball set is mirror-symmetric about the load
+    # line, so k_xy vanishes; it comes out as round-off
+    k = rl.load_distribution(b, 1000.0, cage_angle=-0.5 * math.pi).stiffness
+    assert 0.0 < abs(k[0, 1]) < 1e-12 * np.abs(k).max()
+    clean = zero_round_off(k)
+    assert clean[0, 1] == clean[1, 0] == 0.0
+    np.testing.assert_array_equal(np.diag(clean), np.diag(k))
+    assert k[0, 1] != 0.0  # a copy: the result's own matrix stays as computed
+    # averaged over a pitch sampled symmetrically about the load line, likewise
+    mean = rl.bearing_stiffness(b, 1000.0, n_angles=20).mean_radial
+    assert mean[0, 1] != 0.0 and zero_round_off(mean)[0, 1] == 0.0
+    # a real coupling stays: at a cage angle without the mirror symmetry k_xy is ~1e-2 of k
+    generic = rl.load_distribution(b, 1000.0, cage_angle=0.1).stiffness
+    np.testing.assert_array_equal(zero_round_off(generic)[:2, :2], generic[:2, :2])
+    np.testing.assert_array_equal(zero_round_off(np.zeros((2, 2))), 0.0)
+    assert zero_round_off(k, 0.0).tolist() == k.tolist()
+    with pytest.raises(ValueError, match=r"relative_tolerance=1: it must lie in \[0, 1\)"):
+        zero_round_off(k, 1.0)
+    with pytest.raises(ValueError, match="stiffness contains nan"):
+        zero_round_off([[1.0, math.nan]])
+    with pytest.raises(ValueError, match="at least one term"):
+        zero_round_off([])
+    with pytest.raises(TypeError, match="stiffness must be an array"):
+        zero_round_off("k")
+
+
 def test_linearise_with_a_belt_pull_on_two_bearings_gives_the_statically_determinate_loads():
     # two ball bearings (no tilt bushing) and a belt pulling 300 N down at node 0: the
     # reactions of a beam on two supports do not depend on the supports' stiffness, so very
@@ -220,11 +336,12 @@ def test_a_bearing_left_floating_in_its_clearance_warns_and_has_no_stiffness(mon
     # overhung disc's moment lifts the shaft at bearing A off its lower balls, but not as far
     # as the upper ones — A floats. linearise says so, gives it load (0, 0) and no stiffness
     # (the tangent stiffness falls to zero with the load as F^(1/3)), never a division by zero
-    from rotorlab import examples
+    from rotorlab import rig
 
-    monkeypatch.setitem(examples.RIG_DIMENSIONS, "belt_pull", 0.0)
+    monkeypatch.setitem(rig.RIG_DIMENSIONS, "belt_pull", 0.0)
     with pytest.warns(UserWarning, match="node 5 floats in its clearance"):
-        rotor, _, _ = examples.thesis_rig("improved", **examples.RIG_FITTED)
+        rotor, _, _ = rig.thesis_rig("improved", **rig.RIG_FITTED)
     a = rotor.supports[0]
-    assert np.all(a.bearing.kxx == 0.0) and a.bearing.kyy == 0.0
+    assert a.load == (0.0, 0.0) and np.all(a.stiffness == 0.0)
+    assert a.housing is not None  # in its housing, as the linear model and the run-up have it
     assert np.all(rl.BallBearingSupport(0, rl.bearing("6206"), load=(0.0, 0.0)).stiffness == 0)

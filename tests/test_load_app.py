@@ -1,8 +1,8 @@
 """The load-distribution app and its figure builders: the app as a user drives it (controls
 redraw the figures, the varying-compliance curve is computed once per bearing and load and
-cached, an impossible state shows a message and keeps the last plot), the shortcuts it takes
-against the library (rotated stiffness, half-pitch sampling), and the builders' in-place
-updates without LaTeX."""
+cached, an impossible state shows a message and keeps the last plot), its numbers are the
+library's (the shortcuts themselves are tested with the bearing layer: test_load.py,
+test_clearance_sweep.py), and the builders' in-place updates without LaTeX."""
 
 import json
 import math
@@ -13,19 +13,13 @@ import pytest
 
 import rotorlab as rl
 import rotorlab.ui.load_app as load_app
+from rotorlab.bearing import clearance_sweep
 from rotorlab.plotting.load import (
     load_distribution_figure,
-    load_zone_half_angle,
     stiffness_figure,
     varying_compliance_figure,
 )
-from rotorlab.ui.load_app import (
-    LoadDistributionApp,
-    compliance_sweep,
-    peak_to_peak_at,
-    pitch_stiffness,
-    rotated_stiffness,
-)
+from rotorlab.ui.load_app import LoadDistributionApp
 
 
 def arr(values):
@@ -34,14 +28,16 @@ def arr(values):
 
 @pytest.fixture
 def counting_sweep(monkeypatch):
-    """Count the calls of the costly varying-compliance sweep the app makes."""
+    """Count the varying-compliance curves the app computes: its clearance sweeps over more
+    than one clearance (the one at the current clearance is cheap), as (radial, axial)."""
     calls = []
 
-    def counted(*args, **kwargs):
-        calls.append(args[1:3])
-        return compliance_sweep(*args, **kwargs)
+    def counted(bearing, radial_load, clearances, **kwargs):
+        if len(clearances) > 1:
+            calls.append((radial_load, kwargs.get("axial_load", 0.0)))
+        return clearance_sweep(bearing, radial_load, clearances, **kwargs)
 
-    monkeypatch.setattr(load_app, "compliance_sweep", counted)
+    monkeypatch.setattr(load_app, "clearance_sweep", counted)
     return calls
 
 
@@ -160,76 +156,37 @@ def test_catalogue_choice_sets_its_clearance_and_ball_count():
     assert app.stiffness_figure.layout.xaxis.range[1] == pytest.approx(45.0)
 
 
-# --- the app's shortcuts against the library -----------------------------------------------------
+# --- the app's numbers are the library's ---------------------------------------------------
 
-@pytest.mark.parametrize("name, clearance", [("6206", 20e-6), ("6206", 45e-6), ("6002", 0.0),
-                                             ("6206", -5e-6)])
-def test_half_pitch_sampling_matches_the_full_varying_compliance(name, clearance):
-    b = rl.bearing(name, clearance=clearance)
-    full = rl.varying_compliance(b, 1000.0, n_angles=96).peak_to_peak
-    ptp, n_min, n_max = peak_to_peak_at(b, 1000.0)
-    # the two symmetric positions are the extremes away from the sign changes; close to one
-    # the 3-point sampling may miss a few nm (1 % of the curve's scale of ~1 µm)
-    assert ptp <= full * (1 + 1e-9) + 1e-15
-    assert ptp == pytest.approx(full, abs=0.02e-6)
-    assert n_max - n_min in (0, 1)
-
-
-def test_rotated_stiffness_is_exact():
-    b = rl.bearing("6206")
-    ref = rl.bearing_stiffness(b, 800.0, axial_load=150.0, load_angle=-0.5 * math.pi,
-                               n_angles=8)
-    for angle in (0.4, 2.0, -2.9):
-        turned = rotated_stiffness(ref, angle)
-        direct = rl.bearing_stiffness(b, 800.0, axial_load=150.0,
-                                      load_angle=-0.5 * math.pi + angle,
-                                      cage_angle=float(turned.cage_angles[0]), n_angles=8)
-        scale = np.abs(direct.matrix).max()
-        np.testing.assert_allclose(turned.radial_vs_angle, direct.radial_vs_angle,
-                                   atol=1e-12 * scale)
-        np.testing.assert_allclose(turned.matrix, direct.matrix, atol=1e-12 * scale)
-        np.testing.assert_allclose(turned.load, direct.load, atol=1e-9)
-        assert turned.variation == pytest.approx(direct.variation, rel=1e-9)
+def test_the_table_shows_the_library_quantities():
+    app = LoadDistributionApp()
+    app.load_angle.value = 30.0
+    ld, bs = app.state["ld"], app.state["bs"]
+    table = app.table.value
+    assert f"{ld.stribeck_number:.3f}" in table
+    assert f"±{math.degrees(ld.load_zone_half_angle):.1f}°" in table
+    mean = bs.mean_radial * 1e-6
+    assert f"{mean[0, 0]:.4g}, {mean[1, 1]:.4g}" in table
+    # the current clearance's peak-to-peak is one point of the library's sweep
+    point = clearance_sweep(app.state["b"], 1000.0, [app.state["b"].clearance])
+    assert f"{point.peak_to_peak[0] * 1e6:.4f} µm" in table
+    assert app.state["ptp"][1:] == tuple(point.n_loaded[0])
+    # the curve spans the slider's range
+    sweep = app.state["sweep"]
+    assert sweep.clearances[0] == pytest.approx(app.clearance.min * 1e-6)
+    assert sweep.clearances[-1] == pytest.approx(app.clearance.max * 1e-6)
 
 
-@pytest.mark.parametrize("clearance, radial, axial", [(40e-6, 1000.0, 0.0), (0.0, 3000.0, 200.0),
-                                                    (-5e-6, 0.0, 0.0), (40e-6, 0.0, 300.0)])
-def test_pitch_stiffness_is_bearing_stiffness(clearance, radial, axial):
-    b = rl.bearing("6206", clearance=clearance)
-    fast = pitch_stiffness(b, radial, axial)
-    direct = rl.bearing_stiffness(b, radial, axial_load=axial, load_angle=-0.5 * math.pi,
-                                  n_angles=load_app.N_STIFFNESS_ANGLES)
-    scale = np.abs(direct.matrix).max()
-    np.testing.assert_array_equal(fast.cage_angles, direct.cage_angles)
-    np.testing.assert_allclose(fast.radial_vs_angle, direct.radial_vs_angle, atol=1e-12 * scale)
-    np.testing.assert_allclose(fast.matrix, direct.matrix, atol=1e-12 * scale)
-    np.testing.assert_allclose(fast.displacements, direct.displacements, atol=1e-15)
-    np.testing.assert_allclose(fast.load, direct.load, atol=1e-9)
-    with pytest.raises(ValueError, match="no ball touches"):
-        pitch_stiffness(rl.bearing("6206"), 0.0)
-
-
-def test_sweep_is_non_monotonic_and_counts_step_down():
-    s = compliance_sweep(rl.bearing("6206"), 1000.0, clearances=np.arange(0.0, 61e-6, 2.5e-6))
-    d = np.diff(s.peak_to_peak)
-    assert np.any(d > 0) and np.any(d < 0)
-    # the fewest loaded balls never rise with clearance, and fall from 4 to 2
-    assert np.all(np.diff(s.n_loaded[:, 0]) <= 0)
-    assert s.n_loaded[0, 0] == 4 and s.n_loaded[-1, 0] == 2
-
-
-@pytest.mark.parametrize("clearance", [-8e-6, 0.0, 40e-6])
-@pytest.mark.parametrize("axial", [0.0, 100.0, 300.0])
-def test_load_zone_with_axial_load_contains_exactly_the_loaded_balls(clearance, axial):
-    b = rl.bearing("6206", clearance=clearance)
-    for cage in np.linspace(0.0, 0.7, 6):
-        ld = rl.load_distribution(b, 1000.0, axial_load=axial, cage_angle=cage)
-        half = load_zone_half_angle(ld)
-        centre = math.atan2(ld.displacement[1], ld.displacement[0])
-        phi = np.angle(np.exp(1j * (ld.ball_angles - centre)))
-        np.testing.assert_array_equal(np.abs(phi) < half, ld.loads > 0)
-        if axial == 0.0:
-            assert half == ld.load_zone_half_angle
+def test_the_caches_are_per_app_and_bounded(counting_sweep):
+    one, two = LoadDistributionApp(), LoadDistributionApp()
+    assert one._sweeps is not two._sweeps and len(counting_sweep) == 2
+    assert one._sweeps.maxsize == load_app.CACHE_SIZE
+    one._sweeps.maxsize = 2  # the same logic, fewer redraws
+    for load in (1100.0, 1200.0, 1000.0):  # 1000 N (the first) was dropped for 1200 N
+        one.radial.value = load
+    assert len(one._sweeps) == 2 and len(counting_sweep) == 5 and one.last_error is None
+    one.radial.value = 1200.0  # kept: from the cache
+    assert len(counting_sweep) == 5 and len(two._sweeps) == 1
 
 
 # --- the builders ------------------------------------------------------------------------------
@@ -298,7 +255,7 @@ def test_load_figure_shows_zone_direction_and_displacement():
 
 def test_compliance_figure_labels_the_loaded_ball_bands():
     c = np.arange(0.0, 61e-6, 2.5e-6)
-    s = compliance_sweep(rl.bearing("6206"), 1000.0, clearances=c)
+    s = clearance_sweep(rl.bearing("6206"), 1000.0, c)
     fig = varying_compliance_figure(s.clearances, s.peak_to_peak, n_loaded=s.n_loaded)
     steps, labels = fig.data[1], fig.data[2]
     edges = [x for x in steps.x if x is not None][::2]

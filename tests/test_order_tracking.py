@@ -234,6 +234,71 @@ def test_stft_of_a_steady_sine_reads_its_amplitude_and_order_line_is_k_omega():
     assert np.allclose(c.rpm, 1500.0)
 
 
+def hann_dtft(mu, n):
+    """W(μ) = Σ_m w_m e^{−j2πμm/n} of the periodic Hann window w_m = ½ − ½cos(2πm/n), μ in
+    bins, non-integer: ½D(μ) − ¼D(μ − 1) − ¼D(μ + 1), D(μ) = Σ_m e^{−j2πμm/n} =
+    e^{−jπμ(n−1)/n} sin(πμ)/sin(πμ/n) (the Dirichlet kernel)."""
+    def dirichlet(m):
+        return np.exp(-1j * np.pi * m * (n - 1) / n) * np.sin(np.pi * m) / np.sin(np.pi * m / n)
+    return 0.5 * dirichlet(mu) - 0.25 * dirichlet(mu - 1) - 0.25 * dirichlet(mu + 1)
+
+
+def test_stft_of_a_sine_between_bins_reads_the_analytic_hann_amplitude():
+    # A sin(2πνm/N + φ_p) on segment p (ν = 40.3 bins, φ_p = φ + 2πν·p·hop/N: the segment
+    # starts at sample p·hop) has the DFT (A/2j)[e^{jφ_p} W(k − ν) − e^{−jφ_p} W(k + ν)], and
+    # the 0-peak amplitude 2|X_k|/Σw with Σw = N/2: the closed form, no FFT. Near ν the
+    # negative-frequency image is 1e-6 of the line, and the scalloping loss 0.3 bin off is
+    # |W(0.3)|/W(0) = 0.88; both must come out to rounding.
+    n_seg, nu, a, phi, hop = 512, 40.3, 2.5, 0.7, 200
+    m = np.arange(12 * n_seg)
+    x = a * np.sin(2 * math.pi * nu * m / n_seg + phi)
+    c = rs.stft_campbell(x, FS, np.zeros(x.size), nperseg=n_seg, noverlap=n_seg - hop,
+                         detrend=False)
+    k = np.arange(36, 46)[:, None]
+    phase = phi + 2 * math.pi * nu * hop * np.arange(c.times.size) / n_seg
+    coefficient = a / 2j * (np.exp(1j * phase) * hann_dtft(k - nu, n_seg)
+                            - np.exp(-1j * phase) * hann_dtft(k + nu, n_seg))
+    np.testing.assert_allclose(c.amplitude[36:46], 2 * np.abs(coefficient) / (n_seg / 2),
+                               rtol=1e-11, atol=1e-13)
+    assert c.amplitude[40, 0] / a == pytest.approx(abs(hann_dtft(0.3, n_seg)) / (n_seg / 2),
+                                                   rel=1e-5)
+
+
+@pytest.mark.parametrize(("nperseg", "noverlap", "window", "detrend"),
+                         [(300, 113, "hann", False), (301, 0, ("kaiser", 8.0), True),
+                          (256, 128, "boxcar", True)])
+def test_stft_segments_satisfy_parseval_on_the_samples_they_start_at(nperseg, noverlap,
+                                                                     window, detrend):
+    # Parseval per segment: with a_k the 0-peak amplitudes (DC and, nperseg even, Nyquist
+    # counted once, the others halved back to |X_k|),
+    # a_0² + a_N/2² + ½ Σ a_k² = N Σ_m (w_m x[p·hop + m])² / (Σw)²: this pins segment p to the
+    # samples p·hop … p·hop + nperseg − 1 (no centring, no padding) and the scaling
+    x = np.random.default_rng(5).normal(1.0, 1.0, size=(2, 5000))
+    c = rs.stft_campbell(x, FS, np.zeros(5000), nperseg=nperseg, noverlap=noverlap,
+                         window=window, detrend=detrend)
+    hop = nperseg - noverlap
+    n_seg = 1 + (5000 - nperseg) // hop
+    assert c.amplitude.shape == (2, nperseg // 2 + 1, n_seg)
+    w = window_array(window, nperseg)
+    starts = hop * np.arange(n_seg)
+    segments = x[:, starts[:, None] + np.arange(nperseg)]  # (2, n_seg, nperseg)
+    if detrend:
+        segments = segments - segments.mean(axis=-1, keepdims=True)
+    expected = nperseg * np.sum((segments * w) ** 2, axis=-1) / w.sum() ** 2
+    twin = 1 if nperseg % 2 == 0 else 0  # bins with a negative-frequency twin: 1 … n_f − 1 − twin
+    power = c.amplitude**2
+    parseval = (power[:, 0] + twin * power[:, -1]
+                + 0.5 * power[:, 1:power.shape[1] - twin].sum(axis=1))
+    np.testing.assert_allclose(parseval, expected, rtol=1e-12)
+
+
+def test_stft_leaves_the_callers_window_array_writeable():
+    # scipy's ShortTimeFFT marks the window it is given read-only: it must get a copy
+    w = np.hanning(256)
+    rs.stft_campbell(run_up()[:4096], FS, SPEED[:4096], nperseg=256, window=w)
+    assert w.flags.writeable
+
+
 def test_stft_ridges_follow_the_run_up_orders():
     # Campbell diagram of the run-up: the 1× and 3.5× ridges must lie on the order lines
     # k·Ω/2π (a linear Campbell diagram) within half a bin (1.22 Hz at nperseg = 2048); the

@@ -5,12 +5,12 @@ improved model within a few per cent of the measured frequencies (thesis Table 6
 import numpy as np
 import pytest
 
-from rotorlab import examples
+from rotorlab import rig
 
 
 @pytest.fixture(scope="module")
 def table():
-    return {v: examples.thesis_rig_frequencies(v) for v in examples.RIG_VARIANTS[:3]}
+    return {v: rig.thesis_rig_frequencies(v) for v in rig.RIG_VARIANTS[:3]}
 
 
 def test_primitive_joint_models_match_thesis_table_4_9(table):
@@ -21,7 +21,7 @@ def test_primitive_joint_models_match_thesis_table_4_9(table):
     # 45.59 (+7.2 %, measured): the thesis's shaft is longer from drive to disc. 8 %.
     bending = [0, 1, 3, 4]
     for variant in ("cylindrical", "spherical"):
-        thesis = np.asarray(examples.THESIS_FREQUENCIES[variant])
+        thesis = np.asarray(rig.THESIS_FREQUENCIES[variant])
         np.testing.assert_allclose(table[variant][bending], thesis[bending], rtol=0.03)
         assert table[variant][2] == pytest.approx(thesis[2], rel=0.08)
 
@@ -41,16 +41,16 @@ def test_support_model_ordering_comes_from_the_physics(table):
 
 def test_bad_rig_arguments():
     with pytest.raises(ValueError, match="variant='rigid'"):
-        examples.thesis_rig("rigid")
+        rig.thesis_rig("rigid")
     with pytest.raises(ValueError, match="unknown rig parameters"):
-        examples.thesis_rig("improved", housing_kz=1.0)
+        rig.thesis_rig("improved", housing_kz=1.0)
     with pytest.raises(ValueError, match="belt_stiffness"):
-        examples.thesis_rig("improved", belt_stiffness=-1.0)
+        rig.thesis_rig("improved", belt_stiffness=-1.0)
 
 
 @pytest.fixture(scope="module")
 def fit():
-    return examples.fit_thesis_rig()
+    return rig.fit_thesis_rig()
 
 
 @pytest.mark.slow
@@ -59,13 +59,13 @@ def test_improved_model_fit_lands_within_a_few_percent_of_the_measurements(fit):
     # 0.1–1.2 % (measured); 2 % is the test. The thesis's own improved model is off by up to
     # 4.2 % (28.36 Hz for 27.21): the fitted model must do better than that
     assert fit.success
-    np.testing.assert_allclose(fit.frequencies_hz, examples.THESIS_FREQUENCIES["measured"],
+    np.testing.assert_allclose(fit.frequencies_hz, rig.THESIS_FREQUENCIES["measured"],
                                rtol=0.02)
-    thesis = np.asarray(examples.THESIS_FREQUENCIES["improved"])
-    measured = np.asarray(examples.THESIS_FREQUENCIES["measured"])
+    thesis = np.asarray(rig.THESIS_FREQUENCIES["improved"])
+    measured = np.asarray(rig.THESIS_FREQUENCIES["measured"])
     assert np.abs(fit.errors_percent).max() < np.abs(100 * (thesis / measured - 1)).max()
     # and the fitted model is the model: evaluating it again gives the reported frequencies
-    np.testing.assert_allclose(examples.thesis_rig_frequencies("improved", **fit.parameters),
+    np.testing.assert_allclose(rig.thesis_rig_frequencies("improved", **fit.parameters),
                                fit.frequencies_hz, rtol=1e-12)
 
 
@@ -73,16 +73,16 @@ def test_improved_model_fit_lands_within_a_few_percent_of_the_measurements(fit):
 def test_rig_fitted_is_the_fit_rounded(fit):
     # RIG_FITTED is the fit rounded to two digits (5 %), and as good: within 1.5 % (measured
     # 1.19 % at most)
-    for name, value in examples.RIG_FITTED.items():
+    for name, value in rig.RIG_FITTED.items():
         assert value == pytest.approx(fit.parameters[name], rel=0.05), name
-    np.testing.assert_allclose(examples.thesis_rig_frequencies("improved", **examples.RIG_FITTED),
-                               examples.THESIS_FREQUENCIES["measured"], rtol=0.015)
+    np.testing.assert_allclose(rig.thesis_rig_frequencies("improved", **rig.RIG_FITTED),
+                               rig.THESIS_FREQUENCIES["measured"], rtol=0.015)
 
 
 @pytest.mark.slow
 def test_fitted_parameters_stay_inside_their_bounds(fit):
     for name, value in fit.parameters.items():
-        low, high = examples.RIG_BOUNDS[name]
+        low, high = rig.RIG_BOUNDS[name]
         assert low <= value <= high, name
     # a parameter that ends on a bound does so because the frequencies no longer feel it
     # (the horizontal housing, rigid next to the bearing's ~1e7 N/m): < 0.01 % per 1 %
@@ -98,7 +98,7 @@ def test_rig_campbell_first_bending_hardly_moves_second_bending_splits():
     # from 8.2 Hz to 33.6 Hz (measured), i.e. more than threefold
     import rotorlab as rl
 
-    rotor, _, _ = examples.thesis_rig("improved", **examples.RIG_FITTED)
+    rotor, _, _ = rig.thesis_rig("improved", **rig.RIG_FITTED)
     camp = rl.campbell(rotor, np.linspace(0.0, rl.rpm(1200.0), 13), n_modes=4)
     f = camp.frequencies_hz
     assert np.all(np.abs(f[:, :2] / f[0, :2] - 1.0) < 0.03)

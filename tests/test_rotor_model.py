@@ -197,3 +197,72 @@ def test_bad_rotor_input():
     with pytest.raises(ValueError, match="z=0.3 m: no node there"):
         rl.Rotor([rl.ShaftSection(1.0, 0.05, n_elements=4)]).node_at(0.3)
     assert rl.Rotor([rl.ShaftSection(1.0, 0.05, n_elements=4)]).node_at(0.25) == 1
+
+
+def _rigid_rotor_in_housings(housing, kb=(2e7, 5e7)):
+    """A near-rigid, near-massless Euler–Bernoulli shaft (Ø200 mm, E = 1e13 Pa,
+    ρ = 1e-3 kg/m³: bending stiffness 48EI/L³ ≈ 5e12 N/m, 1e5 × the bearings') carrying a
+    20 kg disc at its middle, on two equal bearings (k_b) in equal housings: its bounce in x
+    and in y is a two-degree-of-freedom chain, half the disc on one bearing spring on one
+    housing."""
+    rigid = rl.Material(1e13, 0.3, 1e-3, name="rigid")
+    shaft = [rl.ShaftSection(0.2, 0.2, material=rigid, n_elements=2)]
+    disc = rl.Disc(1, 20.0, 0.2, 0.1)
+    supports = [rl.LinearBearing(n, kb[0], kb[1], housing=housing) for n in (0, 2)]
+    return rl.Rotor(shaft, [disc], supports, gyroscopic=False, shear=False)
+
+
+def test_housing_adds_the_two_dof_chain_of_a_mass_on_springs():
+    # analytic: (K − ω²M) x = 0 with K = [[k_b, −k_b], [−k_b, k_b + k_h]], M = diag(m/2, m_h)
+    # per side and direction. The shaft's compliance, k_b/k_shaft ≈ 1e-5, shifts them by
+    # about half that: 1e-5
+    from scipy.linalg import eigh
+
+    housing = rl.Housing(1.5, 3e7, 8e7)
+    rotor = _rigid_rotor_in_housings(housing)
+    found = np.sort(rl.modal(rotor, 0.0, method="full").natural_frequencies_hz)
+    expected = []
+    for kb, kh in ((2e7, 3e7), (5e7, 8e7)):
+        w2 = eigh(np.array([[kb, -kb], [-kb, kb + kh]]), np.diag([rotor.mass / 2, 1.5]),
+                  eigvals_only=True)
+        expected += list(np.sqrt(w2) / (2 * math.pi))
+    # the bounce modes are the lowest four; the tilt modes (rocking on the same springs) lie
+    # between or above: pick the bounce frequencies out by value
+    for f in expected:
+        assert np.min(np.abs(found / f - 1)) < 1e-5, (f, found[:8])
+
+
+def test_housing_carries_its_weight_and_the_bearings_load_on_its_springs():
+    # statics of a rigid rotor: each housing sinks by (m/2 + m_h) g / k_h, the shaft by
+    # m/2 g / k_b more; the bearing's reaction is m g / 2 whatever the housing. The reactions
+    # are exact (1e-9, statically determinate); the shaft's own sag, ~1e-5 of the bearings',
+    # is in the displacement (1e-4)
+    housing = rl.Housing(1.5, 3e7, 8e7)
+    rotor = _rigid_rotor_in_housings(housing)
+    st = rl.static_deflection(rotor)
+    g = 9.80665
+    half = rotor.mass / 2
+    for i in (0, 1):
+        h = st.full_solution[rotor.assembled.housing_dofs[i]]
+        assert h[1] == pytest.approx(-(half + 1.5) * g / 8e7, rel=1e-9)
+        assert abs(h[0]) < 1e-18
+        assert st.reactions[i, 1] == pytest.approx(half * g, rel=1e-9)
+    assert st.displacements[0, 1] == pytest.approx(-(half + 1.5) * g / 8e7 - half * g / 5e7,
+                                                   rel=1e-4)
+
+
+def test_housing_damping_ratio_and_bad_input():
+    h = rl.Housing.with_damping_ratio(2.0, 1e8, 4e8, 0.05)
+    assert h.cxx == pytest.approx(2 * 0.05 * math.sqrt(1e8 * 2.0))
+    assert h.cyy == pytest.approx(2 * 0.05 * math.sqrt(4e8 * 2.0))
+    assert rl.Housing(1.0, 1e7).kyy == 1e7  # kyy, cyy default to kxx, cxx
+    with pytest.raises(ValueError, match="mass=0"):
+        rl.Housing(0.0, 1e7)
+    with pytest.raises(ValueError, match="kxx=-1"):
+        rl.Housing(1.0, -1.0)
+    with pytest.raises(ValueError, match="ratio=2"):
+        rl.Housing.with_damping_ratio(1.0, 1e7, ratio=2.0)
+    with pytest.raises(TypeError, match="housing must be a rotorlab.Housing"):
+        rl.LinearBearing(0, 1e7, housing=(1.0, 1e7, 1e7))
+    with pytest.raises(TypeError, match="housing must be a rotorlab.Housing"):
+        rl.BallBearingSupport(0, rl.bearing("6206"), housing="SNL 206")

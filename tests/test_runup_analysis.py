@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import rotorlab as rl
-from rotorlab.examples import thesis_rig
+from rotorlab.rig import thesis_rig
 from rotorlab.signal import RunupAnalysis, runup_analysis
 
 FS = 2000.0  # Hz: order 20 at 20 Hz is 400 Hz ≪ fs/2
@@ -136,19 +136,19 @@ def test_bad_types_raise_type_error():
         runup_analysis(record(), bearing=B, sensor="B")
     silent = record()
     silent.housing_acceleration[:] = 0.0
-    with pytest.raises(ValueError, match="all zeros.*housings="):
+    with pytest.raises(ValueError, match="all zeros.*housing="):
         runup_analysis(silent, bearing=B)
 
 
 def test_a_simulated_run_up_of_the_thesis_rig_goes_through():
     # 2 s from 0 to 600 rpm at 2.5 kHz (a fraction of a second to simulate): the housing
     # accelerometers of the real simulation, read the way the app reads them
-    from rotorlab.examples import rig_unbalance, thesis_rig_for_simulation
+    from rotorlab.rig import rig_unbalance, thesis_rig_for_simulation
     from rotorlab.sim import runup, simulate_rotor
 
-    rotor, housings, nodes = thesis_rig_for_simulation()
+    rotor, nodes = thesis_rig_for_simulation()
     sim = simulate_rotor(rotor, runup(0.0, rl.rpm(600), 2.0), fs=2500.0,
-                         unbalance=[rig_unbalance(0.030, nodes)], housings=housings)
+                         unbalance=[rig_unbalance(0.030, nodes)])
     r = runup_analysis(sim, bearing=B, nperseg=512, revs_per_block=4)
     np.testing.assert_array_equal(r.signal, sim.housing_acceleration[1, 1])
     assert r.rpm_range == pytest.approx((0.0, 600.0))

@@ -197,6 +197,27 @@ def test_spectral_kurtosis_of_a_steady_sine_is_minus_one():
     assert sk.noverlap == 48 and sk.resolution_hz == FS / nperseg
 
 
+@pytest.mark.parametrize(("nperseg", "noverlap"), [(16, None), (64, 10), (101, 50)])
+def test_spectral_kurtosis_segments_are_those_of_scipy_short_time_fft(nperseg, noverlap):
+    # the SK frames by hand (ShortTimeFFT transforms one segment per Python-loop pass, 20-40×
+    # slower at the SK's hops); its segments must be ShortTimeFFT's with the first one on
+    # sample 0 (k_offset = nperseg // 2) and none padded: SK from those, to rounding
+    import scipy.signal as sps
+
+    x = impacts(110.0, 0.2)[1] + np.random.default_rng(8).normal(0.0, 0.1, 4000)
+    x = np.stack([x, x[::-1]])
+    sk = rs.spectral_kurtosis(x, FS, nperseg, noverlap=noverlap)
+    hop = nperseg - sk.noverlap
+    sft = sps.ShortTimeFFT(sps.get_window("hann", nperseg), hop, FS, phase_shift=None)
+    n_seg = 1 + (x.shape[-1] - nperseg) // hop
+    power = np.abs(sft.stft(x - x.mean(axis=-1, keepdims=True), 0, n_seg,
+                            k_offset=nperseg // 2)) ** 2  # (2, n_f, n_seg)
+    expected = (power**2).mean(axis=-1) / power.mean(axis=-1) ** 2 - 2.0
+    assert sk.n_segments == n_seg
+    np.testing.assert_allclose(sk.frequencies_hz, sft.f)
+    np.testing.assert_allclose(sk.kurtosis, expected, rtol=1e-12, atol=1e-12)
+
+
 def test_spectral_kurtosis_of_gaussian_noise_is_zero_within_its_noise_level():
     # 127 inner bins of nperseg = 256 over 2^16 samples: the spread of SK across bins
     # estimates the estimator's std to ±6 % (1/√(2·127)); the large-sample formula in

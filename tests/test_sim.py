@@ -1,14 +1,14 @@
 """Nonlinear bearing simulation: kernel against its naive twin, quasi-static and energy
 limits, step convergence, spectral content of healthy and damaged bearings, bad input."""
 
-import math
 import warnings
 
 import numpy as np
 import pytest
 
 import rotorlab as rl
-from rotorlab.sim import HousingModel, Spall, Waviness, runup, simulate_bearing
+from rotorlab import Housing
+from rotorlab.sim import Spall, Waviness, runup, simulate_bearing
 
 from . import naive
 
@@ -18,19 +18,11 @@ B = rl.bearing("6206")
 def naive_model(bearing, *, load=(0.0, -500.0), me=0.0, phase=0.0, m=1.0, c=0.0, k=0.0,
                 c_contact=200.0, spalls=(), waviness=(), housing=None, tp=(0.0,), wp=(125.0,),
                 slip=0.0):
-    gamma = bearing.ball_diameter * math.cos(bearing.contact_angle) / bearing.pitch_diameter
     return dict(
-        Z=bearing.n_balls, gap=bearing.clearance / 2, K=rl.ball_stiffness(bearing),
-        c_contact=c_contact, m=m, c=c, k=k, Fx=load[0], Fy=load[1], me=me,
-        unbalance_phase=phase, cage0=0.0, k_cage=(1 - gamma) / 2 * (1 - slip),
-        k_spin=-bearing.pitch_diameter / (2 * bearing.ball_diameter) * (1 - gamma**2)
-        * (1 - slip),
-        r_b=bearing.ball_diameter / 2, r_i=bearing.inner_race_diameter / 2,
-        r_o=bearing.outer_race_diameter / 2, spalls=[(s.place, s.angle, s.width, s.depth)
-                                                     for s in spalls],
-        waviness=[(w.place, n, a, p) for w in waviness
-                  for n, a, p in zip(w.orders, w.amplitudes, w.phases, strict=True)],
-        housing=housing, tp=list(tp), wp=list(wp))
+        balls=naive.ball_model(bearing, c_contact=c_contact, slip=slip, spalls=spalls,
+                               waviness=waviness),
+        m=m, c=c, k=k, Fx=load[0], Fy=load[1], me=me, unbalance_phase=phase, housing=housing,
+        tp=list(tp), wp=list(wp))
 
 
 def test_kernel_matches_naive_twin():
@@ -38,7 +30,7 @@ def test_kernel_matches_naive_twin():
     spalls = [Spall("outer", 1.5e-3, 20e-6, angle=-1.7), Spall("inner", 1e-3, 10e-6, angle=0.3),
               Spall("ball", 0.8e-3, 10e-6, angle=1.0)]
     wav = [Waviness("outer", (3, 9), (0.2e-6, 0.1e-6), (0.1, 0.7))]
-    housing = HousingModel(3.0, 2e8, 1e8, 300.0, 200.0)
+    housing = Housing(3.0, 2e8, 1e8, 300.0, 200.0)
     profile = runup(50.0, 150.0, 0.01)
     sim = simulate_bearing(B, profile, 400.0, 0.004, 20000.0, defects=spalls, waviness=wav,
                            unbalance=1e-4, unbalance_phase=0.4, housing=housing,
@@ -49,17 +41,45 @@ def test_kernel_matches_naive_twin():
                         tp=profile.times, wp=profile.speeds, slip=0.02)
     start = np.concatenate([sim.displacement[:, 0], sim.velocity[:, 0],
                             sim.housing_displacement[:, 0], [0.0, 0.0], [0.0]])
-    start = start[[0, 1, 2, 3, 4, 5, 6, 7, 8]]
-    ref = naive.rk4(start, sim.time, 3, model)
+    ref = naive.rk4(naive.derivative, start, sim.time, 3, model)
     # 1e-12 of the motion's scale: both sum the same terms in a different order
-    scale = np.abs(ref[:, :2]).max()
-    np.testing.assert_allclose(sim.displacement.T, ref[:, :2], rtol=0, atol=1e-12 * scale)
-    np.testing.assert_allclose(sim.housing_displacement.T, ref[:, 4:6], rtol=0,
-                               atol=1e-12 * scale)
-    np.testing.assert_allclose(sim.shaft_angle, ref[:, 8], rtol=1e-13)
+    scale = np.abs(ref[:2]).max()
+    np.testing.assert_allclose(sim.displacement, ref[:2], rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(sim.housing_displacement, ref[4:6], rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(sim.shaft_angle, ref[8], rtol=1e-13)
     # ball forces at the last sample from the naive right-hand side
-    _, forces = naive.derivative(sim.time[-1], ref[-1], model)
+    _, forces = naive.derivative(sim.time[-1], ref[:, -1], model)
     np.testing.assert_allclose(sim.ball_forces[:, -1], forces, rtol=1e-9, atol=1e-9)
+
+
+def test_packed_structures_have_one_numba_type_whatever_the_input_types():
+    # numba types a structure's fields by their values: an int where a float belongs would
+    # compile every kernel again (and fill the cache) instead of failing
+    import numba
+
+    from rotorlab.sim.pack import pack_bearing, pack_housing, pack_journal, pack_profile
+
+    def packed(number):
+        return (pack_journal(mass=number(1), damping=number(0), stiffness=number(0),
+                             load=(number(0), number(-500)), unbalance=number(0),
+                             unbalance_phase=number(0)),
+                pack_bearing(B, contact_damping=number(200), slip=number(0),
+                             cage_angle=number(0),
+                             housing=pack_housing(Housing(number(3), number(2e8)),
+                                                  (number(0), number(-30)))),
+                pack_bearing(B, contact_damping=200.0, slip=0.0, cage_angle=0.0,
+                             housing=pack_housing(None)),
+                pack_profile(B, [Spall("outer", 1e-3, 1e-5, angle=number(0))],
+                             [Waviness("inner", (number(3),), (1e-7,))]),
+                pack_profile(B))
+
+    as_int, as_float = packed(int), packed(float)
+    assert [numba.typeof(p) for p in as_int] == [numba.typeof(p) for p in as_float]
+    for p in as_float:
+        for name, value in zip(p._fields, p, strict=True):
+            assert isinstance(value, float | bool | np.ndarray | tuple), (name, value)
+            if isinstance(value, np.ndarray):
+                assert value.flags.c_contiguous and value.dtype in (np.float64, np.int64), name
 
 
 def test_quasi_static_limit_equals_static_load_distribution():

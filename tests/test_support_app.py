@@ -1,7 +1,7 @@
 """The support-models app and the rig table builder: every support model updates the
 figures, a slider step recomputes the improved model (its time: tests/benchmarks), the fit
 button fits (one real fit, one fast fake), errors show in the status line, and the table
-shows exactly the frequencies of rotorlab.examples.thesis_rig_frequencies."""
+shows exactly the frequencies of rotorlab.rig.thesis_rig_frequencies."""
 
 import json
 
@@ -9,8 +9,9 @@ import numpy as np
 import plotly.graph_objects as go
 import pytest
 
-from rotorlab import examples
-from rotorlab.linear.updating import FitResult
+import rotorlab as rl
+from rotorlab import examples, rig
+from rotorlab.linear.updating import FitResult, bending_frequencies, bending_modes
 from rotorlab.plotting import mark_torsion, support_models_figure
 from rotorlab.ui import SupportModelsApp, support_app
 
@@ -31,7 +32,7 @@ def test_app_builds_with_table_campbell_and_mode_shape(app):
     assert len(app.table_figure.data) == 9  # table + 2 bars per support model
     assert len(app.campbell_figure.data) == 8 and len(app.mode_figure.data) == 7
     # the improved model's row holds its five frequencies (model at the sliders' values)
-    expected = examples.thesis_rig_frequencies("improved", **examples.RIG_PARAMETERS)
+    expected = rig.thesis_rig_frequencies("improved", **rig.RIG_PARAMETERS)
     np.testing.assert_allclose(app.improved.frequencies_hz, expected, rtol=1e-12)
     caption = app.campbell_caption.value.lower()
     assert "torsion" in caption and "splits" in caption and "hardly moves" in caption
@@ -39,7 +40,7 @@ def test_app_builds_with_table_campbell_and_mode_shape(app):
     assert not any(s.disabled for s in app.sliders.values())
 
 
-@pytest.mark.parametrize("variant", examples.RIG_VARIANTS)
+@pytest.mark.parametrize("variant", rig.RIG_VARIANTS)
 def test_each_variant_updates_figures(variant):
     app = SupportModelsApp(variant="cylindrical" if variant != "cylindrical" else "improved")
     title_before = app.campbell_figure.layout.title.text
@@ -48,7 +49,7 @@ def test_each_variant_updates_figures(variant):
     assert app.state.variant == variant
     assert app.campbell_figure.layout.title.text != title_before
     np.testing.assert_allclose(app.state.frequencies_hz,
-                               examples.thesis_rig_frequencies(variant), rtol=1e-12)
+                               rig.thesis_rig_frequencies(variant), rtol=1e-12)
     # the mode shown is the chosen model's 1st horizontal bending mode
     assert f"{app.state.frequencies_hz[0]:.2f} Hz" in app.mode_figure.layout.title.text
     # the torsion mark follows the model; sliders only act on the improved model
@@ -69,10 +70,40 @@ def test_mode_selector_shows_horizontal_and_vertical_modes():
         assert f"{f[j]:.2f} Hz" in app.mode_figure.layout.title.text
         # the spherical rig is isotropic: its pair is turned into pure x (H) and pure y (V)
         ux, uy = app.state.modal.translations(app._mode_index())
-        horizontal = examples.THESIS_MODES[j].endswith("H")
+        horizontal = rig.THESIS_MODES[j].endswith("H")
         a, b = (ux, uy) if horizontal else (uy, ux)
         assert np.max(np.abs(b)) < 1e-6 * np.max(np.abs(a))
     assert app.last_error is None
+
+
+def test_bending_modes_turn_each_pair_into_modes_along_x_and_y():
+    # what the mode selector shows, on Friswell's isotropic two-disc rotor at rest, whose
+    # bending modes come in degenerate pairs (any combination of a pair is a mode)
+    rotor = examples.friswell_two_disc()
+    at_rest = rl.modal(rotor, 0.0, 8)
+    bending = bending_modes(at_rest)
+    horizontal, vertical = bending_frequencies(at_rest)
+    np.testing.assert_array_equal(bending.horizontal_hz, horizontal)
+    np.testing.assert_array_equal(bending.vertical_hz, vertical)
+    assert bending.horizontal == (0, 2) and bending.vertical == (1, 3)
+    M, K, _, _ = rotor.assembled.reduced()
+    free = rotor.assembled.free
+    for i in bending.horizontal + bending.vertical:
+        ux, uy = bending.result.translations(i)
+        along, across = (ux, uy) if i in bending.horizontal else (uy, ux)
+        assert np.max(np.abs(across)) < 1e-9 * np.max(np.abs(along))
+        assert np.max(np.abs(along)) == pytest.approx(1.0)  # largest translation 1
+        # invariant: the turned shape still solves the undamped eigenproblem at rest
+        phi = bending.result.shapes[free, i]
+        w2 = (2 * np.pi * at_rest.frequencies_hz[i]) ** 2
+        residual = np.linalg.norm((K - w2 * M) @ phi) / np.linalg.norm(K @ phi)
+        assert residual < 1e-8
+    with pytest.raises(ValueError, match="not enough bending modes"):
+        bending_modes(at_rest, 5)
+    with pytest.raises(TypeError, match="result must be a ModalResult"):
+        bending_modes("modes")
+    with pytest.raises(ValueError, match="n_per_direction=0"):
+        bending_modes(at_rest, 0)
 
 
 def test_slider_step_recomputes_the_improved_model():
@@ -89,7 +120,7 @@ def test_slider_step_recomputes_the_improved_model():
     # housing's sag moves load between the bearings, and a bearing's horizontal stiffness
     # follows its load): measured up to 1.4 % against 2.7 % and more on the vertical modes;
     # torsion not at all
-    f0 = examples.thesis_rig_frequencies("improved", **{**examples.RIG_PARAMETERS,
+    f0 = rig.thesis_rig_frequencies("improved", **{**rig.RIG_PARAMETERS,
                                                          "housing_ky": 6e7})
     f1 = app.improved.frequencies_hz
     assert f1[1] > f0[1] and f1[4] > f0[4]
@@ -105,15 +136,15 @@ def test_fixed_variants_are_computed_once():
 
 
 def _fake_fit(initial=None, **_):
-    params = dict(examples.RIG_FITTED)
-    f = examples.thesis_rig_frequencies("improved", **params)
-    m = np.asarray(examples.THESIS_FREQUENCIES["measured"])
-    return FitResult(params, dict(initial), dict(examples.RIG_BOUNDS), f, m,
+    params = dict(rig.RIG_FITTED)
+    f = rig.thesis_rig_frequencies("improved", **params)
+    m = np.asarray(rig.THESIS_FREQUENCIES["measured"])
+    return FitResult(params, dict(initial), dict(rig.RIG_BOUNDS), f, m,
                      100 * (f / m - 1), np.zeros((5, 4)), ("housing_kx",), True, "fake", 3)
 
 
 def test_fit_button_with_fake_fit_sets_sliders_and_reports(monkeypatch):
-    monkeypatch.setattr(support_app.examples, "fit_thesis_rig", _fake_fit)
+    monkeypatch.setattr(support_app.rig, "fit_thesis_rig", _fake_fit)
     app = SupportModelsApp(variant="spherical")
     app.fit_button.click()
     assert app.last_error is None
@@ -158,7 +189,7 @@ def test_failing_callbacks_show_in_status_and_app_recovers(monkeypatch):
     def failing_fit(**_):
         raise RuntimeError("solver exploded")
 
-    monkeypatch.setattr(support_app.examples, "fit_thesis_rig", failing_fit)
+    monkeypatch.setattr(support_app.rig, "fit_thesis_rig", failing_fit)
     app.fit_button.click()
     assert "solver exploded" in app.last_error and not app.fit_button.disabled
     monkeypatch.undo()
@@ -180,7 +211,7 @@ def test_bad_app_arguments():
 
 @pytest.fixture(scope="module")
 def models():
-    return {v: examples.thesis_rig_frequencies(v) for v in examples.RIG_VARIANTS}
+    return {v: rig.thesis_rig_frequencies(v) for v in rig.RIG_VARIANTS}
 
 
 def test_table_numbers_are_thesis_rig_frequencies(models):
@@ -188,7 +219,7 @@ def test_table_numbers_are_thesis_rig_frequencies(models):
     assert isinstance(fig, go.Figure) and len(fig.data) == 9
     assert "$" not in json.dumps(fig.to_plotly_json()["layout"], default=str)
     rows = table_column(fig, 0)
-    measured = np.asarray(examples.THESIS_FREQUENCIES["measured"])
+    measured = np.asarray(rig.THESIS_FREQUENCIES["measured"])
     for variant, f in models.items():
         r = rows.index(f"{variant}: rotorlab")
         for i in range(5):
@@ -196,7 +227,7 @@ def test_table_numbers_are_thesis_rig_frequencies(models):
             assert table_column(fig, i + 1)[r] == f"{f[i]:.2f} ({err:+.1f} %)"
         # the thesis's own prediction in the next row (Tables 4.9, 4.10, 6.1)
         assert rows[r + 1] == f"{variant}: thesis"
-        t = examples.THESIS_FREQUENCIES[variant]
+        t = rig.THESIS_FREQUENCIES[variant]
         assert table_column(fig, 1)[r + 1].startswith(f"{t[0]:.2f}")
     assert table_column(fig, 1)[0] == "27.21"  # measured, thesis Table 6.1
     # bars: % error of each model, rotorlab then thesis
@@ -212,7 +243,7 @@ def test_table_updates_in_place_and_validates(models):
     same = support_models_figure(other, selected="improved", fig=widget)
     assert same is widget and len(widget.data) == 9
     assert widget.data[7].y[0] == pytest.approx(
-        100 * (other["improved"][0] / examples.THESIS_FREQUENCIES["measured"][0] - 1))
+        100 * (other["improved"][0] / rig.THESIS_FREQUENCIES["measured"][0] - 1))
     # without the thesis's predictions the thesis bars are empty, the table has no such row
     bare = support_models_figure(models, thesis={})
     assert not any(r.endswith("thesis") for r in table_column(bare, 0))

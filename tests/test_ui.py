@@ -89,3 +89,48 @@ def test_kinematics_app_equal_speeds_has_no_orders_but_no_error():
     app.outer_rpm.value = app.inner_rpm.value
     assert app.last_error is None
     assert "–" in app.table.value
+
+
+def test_quiet_suppresses_observers_nests_and_restores_after_an_error():
+    from rotorlab.ui._base import App
+
+    app = App()
+    assert not app.is_quiet
+    with app.quiet():
+        with app.quiet():
+            assert app.is_quiet
+        assert app.is_quiet  # the inner block does not end the outer one
+    assert not app.is_quiet
+    with pytest.raises(RuntimeError), app.quiet():
+        raise RuntimeError("a failing preset")
+    assert not app.is_quiet
+    # a catalogue entry sets eight controls and redraws once, not nine times
+    hertz = HertzContactApp()
+    draws = []
+    original = hertz._redraw
+    hertz._redraw = lambda: (draws.append(1), original())
+    hertz.choice.value = "6205"
+    assert len(draws) == 1
+
+
+def test_run_controls_show_a_run_and_give_the_button_back():
+    from rotorlab.ui._base import RunControls
+
+    rc = RunControls("run it", maximum=4, hide_idle_bar=True, busy_prefix="Computing: ")
+    assert rc.progress.layout.visibility == "hidden" and not rc.running
+    rc.start("simulating")
+    assert rc.running and rc.button.disabled and rc.button.description == "Running…"
+    assert rc.progress.layout.visibility == "visible"
+    assert "Computing: simulating" in rc.busy.value and "rotorlab-busy" in rc.busy.value
+    rc.stage(2, "spectra")
+    assert rc.progress.value == 2
+    rc.finish("success")
+    assert not rc.running and not rc.button.disabled and rc.button.description == "Run"
+    assert rc.busy.value == "" and rc.progress.layout.visibility == "hidden"
+    shown = RunControls("run it")  # a bar that stays: it ends full, or red on a failure
+    shown.start("x")
+    shown.finish("success")
+    assert shown.progress.value == shown.progress.max and shown.progress.bar_style == "success"
+    shown.start("y")
+    shown.finish("danger")
+    assert shown.progress.bar_style == "danger"

@@ -30,12 +30,36 @@ def _rows() -> dict[str, dict[str, str]]:
 
 
 def catalogue() -> list[str]:
-    """Names of the catalogue bearings, in file order."""
+    """Names of the catalogue bearings.
+
+    Returns
+    -------
+    list of str
+        The designations in ``rotorlab/data/bearings.csv``, in file order.
+    """
     return list(_rows())
 
 
 def bearing_source(name: str) -> str:
-    """Where the catalogue row for ``name`` comes from."""
+    """Where the catalogue row for a bearing comes from.
+
+    Parameters
+    ----------
+    name : str
+        Designation of a catalogue bearing, e.g. "6206" (surrounding blanks ignored).
+
+    Returns
+    -------
+    str
+        The row's ``source`` column (catalogue or publication the dimensions are taken from).
+
+    Raises
+    ------
+    TypeError
+        If ``name`` is not a string.
+    ValueError
+        If ``name`` is not in the catalogue (the message suggests close matches).
+    """
     return _row(name)["source"]
 
 
@@ -56,7 +80,29 @@ def _row(name: str) -> dict[str, str]:
 def bearing(name: str, *, material: Material = STEEL, **overrides) -> BallBearing:
     """The catalogue bearing ``name`` as a :class:`BallBearing` (SI units).
 
-    Any field can be overridden by keyword, e.g. ``bearing("6206", clearance=0.0)``.
+    The catalogue stores lengths in mm; they are converted to m here. Any field can be
+    overridden by keyword, e.g. ``bearing("6206", clearance=0.0)``.
+
+    Parameters
+    ----------
+    name : str
+        Designation of a catalogue bearing, e.g. "6206" (see :func:`catalogue`).
+    material : Material, optional
+        Material of balls and rings; default :data:`rotorlab.materials.STEEL`.
+    **overrides
+        Fields of :class:`BallBearing` replacing the catalogue values, in SI units (m, rad).
+
+    Returns
+    -------
+    BallBearing
+        The bearing, validated by :class:`BallBearing` (overrides included).
+
+    Raises
+    ------
+    TypeError
+        If ``name`` is not a string, or an override is not a :class:`BallBearing` field.
+    ValueError
+        If ``name`` is not in the catalogue, or the overridden geometry is invalid.
     """
     row = _row(name)
     fields = {si: float(row[col]) * 1e-3 for col, si in _LENGTHS_MM.items()}

@@ -31,29 +31,48 @@ MAX_PRELOAD = 0.02
 class BallBearing:
     """A single-row ball bearing with rigid rings.
 
+    All fields are checked on construction (the ranges below); the derived geometry follows
+    Harris & Kotzalas ch. 2.
+
     Parameters
     ----------
     n_balls : int
-        Number of balls Z (≥ 3).
+        Number of balls Z, ≥ 3 and at most :attr:`max_balls` (the balls must fit around the
+        pitch circle without overlapping).
     ball_diameter : float
-        Ball diameter D in m.
+        Ball diameter D, m, in [1e-5, 10]; at least 1e-3 × ``pitch_diameter`` and smaller
+        than it.
     pitch_diameter : float
-        Pitch (ball-centre circle) diameter d_m in m.
+        Pitch (ball-centre circle) diameter d_m, m, in [1e-5, 10].
     inner_groove_radius, outer_groove_radius : float
-        Groove radii r_i, r_o in m, transverse to rolling; each must exceed D/2.
+        Groove radii r_i, r_o, m, transverse to rolling; each must exceed D/2 and be at most
+        5·D (conformity r/D in (0.5, 5]; a flatter groove no longer guides the ball).
     clearance : float
-        Diametral clearance P_d in m (unloaded, unmounted); negative values are preload
-        (interference).
+        Diametral clearance P_d, m (unloaded, unmounted), default 0; negative values are
+        preload (interference). It must lie in (−0.02·D, 2A), A = (f_i + f_o − 1)·D the
+        groove-centre distance: a preload interference beyond 0.02·D would press every ball
+        past the static load rating.
     contact_angle : float
-        Contact angle α in rad used for kinematics and curvature, 0 ≤ α < π/2. For a deep-groove
-        bearing under radial load this is 0; see :attr:`free_contact_angle` for the angle the
-        clearance allows under pure axial load.
+        Contact angle α, rad, used for kinematics and curvature, 0 ≤ α < π/2 (default 0). For a
+        deep-groove bearing under radial load this is 0; see :attr:`free_contact_angle` for
+        the angle the clearance allows under pure axial load.
     material : Material
-        Material of balls and rings.
+        Material of balls and rings (default :data:`rotorlab.materials.STEEL`).
     name : str
-        Designation, e.g. "6206".
+        Designation, e.g. "6206" (default "").
     bore, outside_diameter, width : float or None
-        Boundary dimensions in m (for drawings and tables only; optional).
+        Boundary dimensions, m (for drawings and tables only; optional, default None). When
+        given they must be > 0, the bore smaller than the inner race diameter and the outside
+        diameter larger than the outer race diameter.
+
+    Raises
+    ------
+    TypeError
+        If ``n_balls`` is not an integer, ``material`` not a :class:`Material` or ``name`` not
+        a string.
+    ValueError
+        If a dimension lies outside the ranges above, or the balls do not fit (the inner race
+        diameter d_m − D − P_d/2 must stay positive).
     """
 
     n_balls: int
@@ -151,82 +170,100 @@ class BallBearing:
     # --- derived geometry ---------------------------------------------------------------
     @property
     def ball_radius(self) -> float:
-        """D/2 in m."""
+        """Ball radius D/2, m."""
         return 0.5 * self.ball_diameter
 
     @property
     def inner_race_diameter(self) -> float:
-        """Diameter of the inner raceway at the groove bottom, d_i = d_m − D − P_d/2, in m."""
+        """Diameter of the inner raceway at the groove bottom, d_i = d_m − D − P_d/2, m."""
         return self.pitch_diameter - self.ball_diameter - 0.5 * self.clearance
 
     @property
     def outer_race_diameter(self) -> float:
-        """Diameter of the outer raceway at the groove bottom, d_o = d_m + D + P_d/2, in m."""
+        """Diameter of the outer raceway at the groove bottom, d_o = d_m + D + P_d/2, m."""
         return self.pitch_diameter + self.ball_diameter + 0.5 * self.clearance
 
     @property
     def inner_conformity(self) -> float:
-        """f_i = r_i / D (> 0.5; 0.52 is common). The thesis calls this 'osculation'."""
+        """Inner groove conformity f_i = r_i / D, dimensionless (> 0.5; 0.52 is common).
+
+        The thesis calls this 'osculation'.
+        """
         return self.inner_groove_radius / self.ball_diameter
 
     @property
     def outer_conformity(self) -> float:
-        """f_o = r_o / D (> 0.5)."""
+        """Outer groove conformity f_o = r_o / D, dimensionless (> 0.5)."""
         return self.outer_groove_radius / self.ball_diameter
 
     @property
     def inner_osculation(self) -> float:
-        """Osculation D / (2 r_i) = 1/(2 f_i) (< 1; 1 would be a perfectly conforming groove)."""
+        """Inner osculation D / (2 r_i) = 1/(2 f_i), dimensionless.
+
+        < 1; 1 would be a perfectly conforming groove.
+        """
         return 0.5 / self.inner_conformity
 
     @property
     def outer_osculation(self) -> float:
-        """Osculation D / (2 r_o) = 1/(2 f_o)."""
+        """Outer osculation D / (2 r_o) = 1/(2 f_o), dimensionless."""
         return 0.5 / self.outer_conformity
 
     @property
     def total_conformity(self) -> float:
-        """B = f_i + f_o − 1 (Harris eq. 2.6)."""
+        """Total conformity B = f_i + f_o − 1, dimensionless (Harris eq. 2.6)."""
         return self.inner_conformity + self.outer_conformity - 1.0
 
     @property
     def groove_center_distance(self) -> float:
-        """A = B·D, distance between the groove curvature centres in the unloaded, centred
-        bearing, in m (Harris eq. 2.7)."""
+        """Groove-centre distance A = B·D, m (Harris eq. 2.7).
+
+        The distance between the groove curvature centres in the unloaded, centred bearing.
+        """
         return self.total_conformity * self.ball_diameter
 
     @property
     def free_contact_angle(self) -> float:
-        """Contact angle α₀ = arccos(1 − P_d / (2A)) reached when the clearance is taken up
-        axially (Harris eq. 2.10), in rad; 0 for zero clearance or preload."""
+        """Free contact angle α₀ = arccos(1 − P_d / (2A)), rad (Harris eq. 2.10).
+
+        The angle reached when the clearance is taken up axially; 0 for zero clearance or
+        preload.
+        """
         if self.clearance <= 0.0:
             return 0.0
         return math.acos(1.0 - self.clearance / (2.0 * self.groove_center_distance))
 
     @property
     def axial_play(self) -> float:
-        """Free end play P_e = 2 A sin α₀ (Harris eq. 2.12), in m; 0 for zero clearance or
-        preload."""
+        """Free end play P_e = 2 A sin α₀, m (Harris eq. 2.12); 0 for zero clearance or preload."""
         return 2.0 * self.groove_center_distance * math.sin(self.free_contact_angle)
 
     @property
     def max_balls(self) -> int:
-        """Largest Z whose balls fit around the pitch circle without overlapping:
-        d_m sin(π/Z) ≥ D."""
+        """Largest ball count Z whose balls fit around the pitch circle without overlapping.
+
+        The condition is d_m sin(π/Z) ≥ D.
+        """
         return int(math.floor(math.pi / math.asin(self.ball_diameter / self.pitch_diameter)))
 
     @property
     def diameter_ratio(self) -> float:
-        """γ = D cos α / d_m, the ratio that sets every kinematic frequency."""
+        """γ = D cos α / d_m, dimensionless: the ratio that sets every kinematic frequency."""
         return self.ball_diameter * math.cos(self.contact_angle) / self.pitch_diameter
 
     @property
     def ball_mass(self) -> float:
-        """Mass of one ball, ρ π D³ / 6, in kg."""
+        """Mass of one ball, ρ π D³ / 6, kg."""
         return self.material.density * math.pi * self.ball_diameter**3 / 6.0
 
     def label(self) -> str:
-        """A short human label."""
+        """A short human label.
+
+        Returns
+        -------
+        str
+            :attr:`name` if set, otherwise Z, D and d_m (in mm).
+        """
         return self.name or (
             f"Z={self.n_balls}, D={self.ball_diameter * 1e3:.3g} mm, "
             f"d_m={self.pitch_diameter * 1e3:.3g} mm"

@@ -45,7 +45,17 @@ _STALL = 1e-10
 
 
 class EllipticSolution(NamedTuple):
-    """Solution of the Hertz ellipticity problem (floats or arrays)."""
+    """Solution of the Hertz ellipticity problem (floats or arrays).
+
+    Attributes
+    ----------
+    ellipticity : float or ndarray
+        k = a/b, dimensionless, ≥ 1.
+    first_kind : float or ndarray
+        ℱ(m), complete elliptic integral of the first kind, m = 1 − 1/k².
+    second_kind : float or ndarray
+        ℰ(m), complete elliptic integral of the second kind.
+    """
 
     ellipticity: np.ndarray | float
     first_kind: np.ndarray | float
@@ -157,11 +167,30 @@ def ellipticity_exact(curvature_ratio, *, tol: float = 1e-13, max_iter: int = 60
 
     Safeguarded Newton iteration on u = ln k, bracketed in [0, ln α_r] (k never exceeds
     α_r), started from the Brewe–Hamrock fit. Converges in 3–6 steps for 1 ≤ α_r ≤ 1e4.
+    Nearly circular contacts (α_r − 1 < 1e-4) use the series k = 1 + (2/3)ε − (1/9)ε²,
+    ε = α_r − 1, where the Hertz equation loses its digits to cancellation.
+
+    Parameters
+    ----------
+    curvature_ratio : float or array_like
+        α_r = R_y/R_x, dimensionless, in [1, 1e4] (beyond 1e4 the contact is practically a
+        line and ℱ, ℰ lose their digits).
+    tol : float, optional
+        Convergence tolerance on the Newton step in u = ln k, relative to max(1, u), in
+        [1e-16, 1e-3]; default 1e-13.
+    max_iter : int, optional
+        Largest number of Newton steps, in [1, 10000]; default 60.
 
     Returns
     -------
-    EllipticSolution(ellipticity k, first_kind ℱ, second_kind ℰ): arrays, or floats for
-    scalar input
+    EllipticSolution
+        (ellipticity k, first_kind ℱ, second_kind ℰ): arrays, or floats for scalar input.
+
+    Raises
+    ------
+    ValueError
+        If a curvature ratio lies outside [1, 1e4], ``tol`` or ``max_iter`` is out of range,
+        or the iteration does not converge in ``max_iter`` steps.
     """
     ratio = _check_ratio(curvature_ratio)
     tol = v.in_range("tol", tol, 1e-16, 1e-3)
@@ -208,10 +237,25 @@ def ellipticity_exact(curvature_ratio, *, tol: float = 1e-13, max_iter: int = 60
 
 
 def ellipticity_brewe_hamrock(curvature_ratio):
-    """Brewe & Hamrock (1977) curve fits for α_r = R_y/R_x ≥ 1 (thesis eqs. 3.15–3.17):
+    """Brewe & Hamrock (1977) curve fits of the Hertz ellipticity (thesis eqs. 3.15–3.17).
+
     k̄ = 1.0339 α_r^0.6360, ℰ̄ = 1.0003 + 0.5968/α_r, ℱ̄ = 1.5277 + 0.6023 ln α_r.
 
-    Returns (k, first_kind, second_kind)."""
+    Parameters
+    ----------
+    curvature_ratio : float or array_like
+        α_r = R_y/R_x, dimensionless, in [1, 1e4].
+
+    Returns
+    -------
+    EllipticSolution
+        (k, first_kind, second_kind): arrays, or floats for scalar input.
+
+    Raises
+    ------
+    ValueError
+        If a curvature ratio lies outside [1, 1e4].
+    """
     ratio = _check_ratio(curvature_ratio)
     k = 1.0339 * ratio**0.6360
     second = 1.0003 + 0.5968 / ratio
@@ -222,8 +266,33 @@ def ellipticity_brewe_hamrock(curvature_ratio):
 
 
 def effective_modulus(e1, nu1, e2=None, nu2=None):
-    """E′ = 2 / ((1 − ν₁²)/E₁ + (1 − ν₂²)/E₂) in Pa (thesis eq. 3.19; Hamrock's convention,
-    twice Johnson's E*). With one material given, both bodies are of it."""
+    """Contact modulus E′ = 2 / ((1 − ν₁²)/E₁ + (1 − ν₂²)/E₂) (thesis eq. 3.19).
+
+    Hamrock's convention, twice Johnson's E*. With one material given, both bodies are of it.
+
+    Parameters
+    ----------
+    e1 : float
+        Young's modulus E₁ of the first body, Pa, in [1e-17, 1e13] (> 0).
+    nu1 : float
+        Poisson ratio ν₁ of the first body, dimensionless, in (−1, 0.5).
+    e2 : float, optional
+        Young's modulus E₂ of the second body, Pa, in [1e-17, 1e13]; default ``e1``.
+    nu2 : float, optional
+        Poisson ratio ν₂ of the second body, in (−1, 0.5); default ``nu1``.
+
+    Returns
+    -------
+    float
+        E′, Pa.
+
+    Raises
+    ------
+    TypeError
+        If a modulus or ratio is not a real number.
+    ValueError
+        If a modulus or ratio lies outside its range.
+    """
     e1 = v.bounded("e1", e1, v.MAX_MODULUS, "Pa", kind="positive")
     nu1 = v.in_range("nu1", nu1, -1.0, 0.5, low_open=True, high_open=True)
     e2 = e1 if e2 is None else v.bounded("e2", e2, v.MAX_MODULUS, "Pa", kind="positive")
@@ -232,10 +301,30 @@ def effective_modulus(e1, nu1, e2=None, nu2=None):
 
 
 def reduced_radii(r1x, r1y, r2x, r2y):
-    """R_x, R_y from the principal radii of two bodies whose principal planes coincide
-    (thesis eqs. 3.9–3.10 with the misprint of 3.9 corrected: 1/R_x = 1/R₁ₓ + 1/R₂ₓ).
-    Concave surfaces have negative radii; ``np.inf`` is a flat surface. Raises if the
-    bodies do not touch at a point (a reduced radius not positive)."""
+    """Reduced radii R_x, R_y from the principal radii of two bodies.
+
+    The principal planes of the two bodies must coincide (thesis eqs. 3.9–3.10 with the
+    misprint of 3.9 corrected: 1/R_x = 1/R₁ₓ + 1/R₂ₓ). Arrays broadcast.
+
+    Parameters
+    ----------
+    r1x, r1y : float or array_like
+        Principal radii of body 1 in the x (rolling) and y (transverse) planes, m. Concave
+        surfaces have negative radii; ``np.inf`` is a flat surface.
+    r2x, r2y : float or array_like
+        Principal radii of body 2, m, with the same conventions.
+
+    Returns
+    -------
+    (Rx, Ry) : tuple of float or ndarray
+        Reduced radii, m, both > 0: floats for scalar input.
+
+    Raises
+    ------
+    ValueError
+        If the bodies do not touch at a point (a curvature sum 1/R₁ + 1/R₂ not positive: a
+        concave radius must be larger than the convex one).
+    """
     r1x, r1y, r2x, r2y = (np.asarray(r, dtype=float) for r in (r1x, r1y, r2x, r2y))
     with np.errstate(divide="ignore"):
         cx = 1.0 / r1x + 1.0 / r2x
@@ -250,9 +339,30 @@ def reduced_radii(r1x, r1y, r2x, r2y):
 
 
 def race_radii(bearing: BallBearing, race: str):
-    """Reduced radii (R_x, R_y) in m of the ball–race contact (Hamrock & Anderson 1983):
+    """Reduced radii of the ball–race contact of a bearing (Hamrock & Anderson 1983).
+
     inner: R_x = D(d_m − D cos α)/(2 d_m), R_y = r_i D/(2 r_i − D);
-    outer: R_x = D(d_m + D cos α)/(2 d_m), R_y = r_o D/(2 r_o − D)."""
+    outer: R_x = D(d_m + D cos α)/(2 d_m), R_y = r_o D/(2 r_o − D).
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing.
+    race : {"inner", "outer"}
+        Which raceway contact.
+
+    Returns
+    -------
+    (Rx, Ry) : tuple of float
+        Reduced radii in the rolling (x) and transverse (y) directions, m.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a :class:`BallBearing`.
+    ValueError
+        If ``race`` is not "inner" or "outer".
+    """
     v.instance("bearing", bearing, BallBearing)
     v.choice("race", race, RACES)
     D, dm = bearing.ball_diameter, bearing.pitch_diameter
@@ -269,10 +379,20 @@ def race_radii(bearing: BallBearing, race: str):
 
 @dataclass(frozen=True)
 class ContactUnderLoad:
-    """The loaded contact: fields are floats or arrays broadcast over the load.
+    """The loaded Hertz contact: fields are floats or arrays broadcast over the load.
 
-    load (N), semi_major (a, along y, m), semi_minor (b, along x, m), max_pressure (Pa),
-    deflection (mutual approach δ, m), mean_pressure (Pa).
+    Attributes
+    ----------
+    load : float or ndarray
+        Normal load W, N.
+    semi_major : float or ndarray
+        Semi-major axis a of the contact ellipse, along y, m.
+    semi_minor : float or ndarray
+        Semi-minor axis b, along x, m.
+    max_pressure : float or ndarray
+        Maximum (central) Hertz pressure p₀, Pa.
+    deflection : float or ndarray
+        Mutual approach δ of the two bodies, m.
     """
 
     load: np.ndarray | float
@@ -283,16 +403,34 @@ class ContactUnderLoad:
 
     @property
     def mean_pressure(self):
-        """W / (π a b) in Pa (= 2/3 of the maximum; 0 at zero load, like the maximum)."""
+        """Mean pressure W / (π a b), Pa: 2/3 of the maximum (0 at zero load, like the maximum)."""
         return (2.0 / 3.0) * self.max_pressure
 
     @property
     def area(self):
-        """Contact area π a b in m²."""
+        """Contact area π a b, m²."""
         return math.pi * self.semi_major * self.semi_minor
 
     def pressure(self, x, y):
-        """Hertz pressure p = p₀ √(1 − (x/b)² − (y/a)²) in Pa at (x, y) in m (scalar load)."""
+        """Hertz pressure p = p₀ √(1 − (x/b)² − (y/a)²) at points of the contact plane.
+
+        Parameters
+        ----------
+        x : float or array_like
+            Coordinate along the rolling direction (the minor axis), m.
+        y : float or array_like
+            Coordinate along the transverse direction (the major axis), m; broadcast with ``x``.
+
+        Returns
+        -------
+        float or ndarray
+            Pressure, Pa, 0 outside the ellipse (and everywhere at zero load).
+
+        Raises
+        ------
+        ValueError
+            If the contact is not under one scalar load, or ``x``/``y`` are not finite.
+        """
         x = v.real_array("x", x, "m")
         y = v.real_array("y", y, "m")
         if np.ndim(self.load) != 0:
@@ -308,9 +446,24 @@ class PointContact:
     """Hertz point contact of two bodies with reduced radii R_x ≤ R_y (floats or arrays).
 
     ``ellipticity``, ``first_kind``, ``second_kind`` and ``stiffness`` belong to ``method``;
-    ``exact`` and ``approximate`` hold both solutions (k, ℱ, ℰ) so the error of the curve
-    fit can be shown. ``stiffness`` is the load–deflection constant K of W = K δ^1.5 in
-    N/m^1.5 (thesis eq. 3.18 corrected).
+    ``exact`` and ``approximate`` hold both solutions (k, ℱ, ℰ) so the error of the curve fit
+    can be shown. ``stiffness`` is the load–deflection constant K of W = K δ^1.5 in N/m^1.5
+    (thesis eq. 3.18 corrected). Made by :func:`point_contact` or :func:`hertz_contact`.
+
+    Attributes
+    ----------
+    Rx, Ry : float or ndarray
+        Reduced radii in the rolling (x) and transverse (y) directions, m, R_x ≤ R_y.
+    effective_modulus : float or ndarray
+        Contact modulus E′, Pa (see :func:`effective_modulus`).
+    method : {"exact", "brewe-hamrock"}
+        Which solution the derived properties use.
+    exact : EllipticSolution
+        Solution of the Hertz equation to machine precision.
+    approximate : EllipticSolution
+        Brewe–Hamrock curve-fit solution.
+    race : str
+        "inner", "outer" or "" (a contact not taken from a bearing).
     """
 
     Rx: np.ndarray | float
@@ -323,22 +476,22 @@ class PointContact:
 
     @property
     def curvature_sum(self):
-        """1/R = 1/R_x + 1/R_y in 1/m."""
+        """Curvature sum 1/R = 1/R_x + 1/R_y, 1/m."""
         return 1.0 / self.Rx + 1.0 / self.Ry
 
     @property
     def R(self):
-        """Curvature-sum radius R in m."""
+        """Curvature-sum radius R, m."""
         return 1.0 / self.curvature_sum
 
     @property
     def curvature_difference(self):
-        """R_d = R (1/R_x − 1/R_y), dimensionless in [0, 1)."""
+        """Curvature difference R_d = R (1/R_x − 1/R_y), dimensionless, in [0, 1)."""
         return self.R * (1.0 / self.Rx - 1.0 / self.Ry)
 
     @property
     def curvature_ratio(self):
-        """α_r = R_y / R_x ≥ 1."""
+        """Curvature ratio α_r = R_y / R_x, dimensionless, ≥ 1."""
         return self.Ry / self.Rx
 
     @property
@@ -347,22 +500,22 @@ class PointContact:
 
     @property
     def ellipticity(self):
-        """k = a/b."""
+        """Ellipticity k = a/b, dimensionless."""
         return self._chosen[0]
 
     @property
     def first_kind(self):
-        """ℱ, complete elliptic integral of the first kind."""
+        """ℱ, complete elliptic integral of the first kind, dimensionless."""
         return self._chosen[1]
 
     @property
     def second_kind(self):
-        """ℰ, complete elliptic integral of the second kind."""
+        """ℰ, complete elliptic integral of the second kind, dimensionless."""
         return self._chosen[2]
 
     @property
     def stiffness(self):
-        """K = π k E′ √(R ℰ / (4.5 ℱ³)) in N/m^1.5."""
+        """Load–deflection constant K = π k E′ √(R ℰ / (4.5 ℱ³)), N/m^1.5."""
         return _stiffness(self.ellipticity, self.first_kind, self.second_kind, self.R,
                           self.effective_modulus)
 
@@ -379,10 +532,27 @@ class PointContact:
         return _stiffness(k, f, e, self.R, self.effective_modulus)
 
     def under_load(self, load) -> ContactUnderLoad:
-        """Semi-axes, maximum pressure and approach under the normal load ``load`` (N, ≥ 0,
-        scalar or array; Hamrock & Anderson 1983, eqs. for D_y, D_x, δ):
+        """Semi-axes, maximum pressure and approach under a normal load.
+
+        Hamrock & Anderson 1983, eqs. for D_y, D_x, δ:
         a = (6 k² ℰ W R / (π E′))^⅓, b = (6 ℰ W R / (π k E′))^⅓,
-        δ = ℱ [9/(2 ℰ R) · (W/(π k E′))²]^⅓, p₀ = 3W/(2π a b)."""
+        δ = ℱ [9/(2 ℰ R) · (W/(π k E′))²]^⅓, p₀ = 3W/(2π a b).
+
+        Parameters
+        ----------
+        load : float or array_like
+            Normal load W, N, in [0, 1e12] (contact carries compression only); scalar or array.
+
+        Returns
+        -------
+        ContactUnderLoad
+            Floats for a scalar load (and scalar contact), arrays otherwise.
+
+        Raises
+        ------
+        ValueError
+            If a load is negative, above 1e12 N or not finite.
+        """
         w = v.real_array("load", load, "N")
         if np.any(w > MAX_LOAD):
             raise ValueError(f"load={w[w > MAX_LOAD].ravel()[0]:.6g} N: a contact load must be "
@@ -407,7 +577,23 @@ class PointContact:
         return ContactUnderLoad(w, a, b, p0, delta)
 
     def load_at(self, deflection):
-        """W = K δ^1.5 in N for an approach ``deflection`` (m, ≥ 0)."""
+        """Normal load W = K δ^1.5 for a given approach.
+
+        Parameters
+        ----------
+        deflection : float or array_like
+            Mutual approach δ, m, in [0, 100] (a negative approach is a gap: no load).
+
+        Returns
+        -------
+        float or ndarray
+            Load W, N: a float for scalar input.
+
+        Raises
+        ------
+        ValueError
+            If a deflection is negative, above 100 m or not finite.
+        """
         d = v.real_array("deflection", deflection, "m")
         if np.any(d < 0.0):
             raise ValueError("deflection must be >= 0 m (a negative approach is a gap: no load)")
@@ -423,9 +609,36 @@ def _stiffness(k, first, second, R, ep):
 
 
 def point_contact(Rx, Ry, effective_modulus, method: str = "exact", race: str = "") -> PointContact:
-    """Hertz contact for reduced radii ``Rx``, ``Ry`` (m) and contact modulus
-    ``effective_modulus`` E′ (Pa). Arrays broadcast. If R_x > R_y the axes are relabelled
-    so that R_x ≤ R_y (the minor axis lies along the smaller radius)."""
+    """Hertz contact for given reduced radii and contact modulus.
+
+    Arrays broadcast. If R_x > R_y the axes are relabelled so that R_x ≤ R_y (the minor axis
+    lies along the smaller radius).
+
+    Parameters
+    ----------
+    Rx, Ry : float or array_like
+        Reduced radii, m, in [1e-9, 1e3], with max/min ≤ 1e4 (the curvature ratio the exact
+        solution is verified for).
+    effective_modulus : float or array_like
+        Contact modulus E′, Pa, in [1e3, 1e13] (see :func:`effective_modulus`).
+    method : {"exact", "brewe-hamrock"}, optional
+        Solution the derived properties use (default "exact"); both are computed.
+    race : str, optional
+        Label stored in the result ("inner", "outer"; default "").
+
+    Returns
+    -------
+    PointContact
+        Floats for scalar input, arrays otherwise.
+
+    Raises
+    ------
+    TypeError
+        If an input is not real or ``method`` not a string.
+    ValueError
+        If a radius or the modulus is out of range, the shapes do not broadcast or ``method``
+        is unknown.
+    """
     v.choice("method", method, METHODS)
     rx = v.real_array("Rx", Rx, "m", positive_only=True)
     ry = v.real_array("Ry", Ry, "m", positive_only=True)
@@ -443,7 +656,32 @@ def point_contact(Rx, Ry, effective_modulus, method: str = "exact", race: str = 
 
 
 def hertz_contact(bearing: BallBearing, race: str = "inner", method: str = "exact") -> PointContact:
-    """The ball–race Hertz contact of ``bearing`` at the ``race`` ("inner" or "outer")."""
+    """The ball–race Hertz contact of a bearing.
+
+    Radii from :func:`race_radii`, contact modulus from the bearing's material (both bodies
+    of it, :func:`effective_modulus`).
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing.
+    race : {"inner", "outer"}, optional
+        Which raceway contact (default "inner").
+    method : {"exact", "brewe-hamrock"}, optional
+        Solution the derived properties use (default "exact").
+
+    Returns
+    -------
+    PointContact
+        The contact, with ``race`` set.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a :class:`BallBearing`.
+    ValueError
+        If ``race`` or ``method`` is unknown.
+    """
     if not isinstance(bearing, BallBearing):
         raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
     rx, ry = race_radii(bearing, race)
@@ -453,8 +691,25 @@ def hertz_contact(bearing: BallBearing, race: str = "inner", method: str = "exac
 
 
 def series_stiffness(k_inner, k_outer):
-    """Load–deflection constant of two Hertz contacts in series (same load, approaches add):
-    K = [K_i^(−2/3) + K_o^(−2/3)]^(−3/2), N/m^1.5."""
+    """Load–deflection constant of two Hertz contacts in series.
+
+    Same load, approaches add: K = [K_i^(−2/3) + K_o^(−2/3)]^(−3/2).
+
+    Parameters
+    ----------
+    k_inner, k_outer : float or array_like
+        Load–deflection constants of the two contacts, N/m^1.5, > 0; broadcast together.
+
+    Returns
+    -------
+    float or ndarray
+        K, N/m^1.5: a float for scalar input.
+
+    Raises
+    ------
+    ValueError
+        If a constant is not positive and finite, or the shapes do not broadcast.
+    """
     ki = v.real_array("k_inner", k_inner, "N/m^1.5", positive_only=True)
     ko = v.real_array("k_outer", k_outer, "N/m^1.5", positive_only=True)
     v.broadcastable(("k_inner", ki), ("k_outer", ko))
@@ -464,7 +719,27 @@ def series_stiffness(k_inner, k_outer):
 
 
 def ball_stiffness(bearing: BallBearing, method: str = "exact") -> float:
-    """K of one ball between both races (inner and outer contacts in series), N/m^1.5."""
+    """Load–deflection constant of one ball between both races, N/m^1.5.
+
+    The inner and outer contacts (:func:`hertz_contact`) in series (:func:`series_stiffness`).
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing.
+    method : {"exact", "brewe-hamrock"}, optional
+        Hertz solution used (default "exact").
+
+    Returns
+    -------
+    float
+        K of W = K δ^1.5, N/m^1.5.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a :class:`BallBearing`.
+    """
     v.instance("bearing", bearing, BallBearing)
     ki = hertz_contact(bearing, "inner", method).stiffness
     ko = hertz_contact(bearing, "outer", method).stiffness

@@ -40,8 +40,23 @@ def _as_freq(x):
 
 @dataclass(frozen=True)
 class BearingOrders:
-    """Characteristic frequencies as multiples of the relative ring speed |f_i − f_o|
-    (the shaft speed when the outer ring stands still)."""
+    """Characteristic frequencies as orders: multiples of the relative ring speed |f_i − f_o|.
+
+    The relative ring speed is the shaft speed when the outer ring stands still.
+
+    Attributes
+    ----------
+    ftf : float or ndarray
+        Cage (fundamental train) frequency / |f_i − f_o|, dimensionless.
+    bpfo : float or ndarray
+        Ball-pass frequency of the outer race / |f_i − f_o|.
+    bpfi : float or ndarray
+        Ball-pass frequency of the inner race / |f_i − f_o|.
+    bsf : float or ndarray
+        Ball spin frequency / |f_i − f_o|.
+    bsf2 : float or ndarray
+        2×BSF (a ball spall striking both races) / |f_i − f_o|.
+    """
 
     ftf: float
     bpfo: float
@@ -54,15 +69,26 @@ class BearingOrders:
 class BearingFrequencies:
     """Kinematic frequencies in Hz (floats, or arrays broadcast over the speeds given).
 
+    Made by :func:`bearing_frequencies`.
+
     Attributes
     ----------
-    inner_hz, outer_hz : ring rotation frequencies (signed), Hz.
-    cage_hz : cage rotation frequency (signed, absolute), Hz. ``ftf`` is its magnitude.
-    ball_spin_hz : ball spin about its own axis relative to the cage (signed), Hz.
-    bpfo, bpfi : ball-pass frequencies of the outer and inner race, Hz.
-    bsf : ball spin frequency |ball_spin_hz|, Hz; ``bsf2`` = 2×BSF, the impact rate of a ball
-        spall on both races.
-    n_balls, diameter_ratio : Z and γ = D cos α / d_m used.
+    inner_hz, outer_hz : float or ndarray
+        Ring rotation frequencies (signed), Hz.
+    cage_hz : float or ndarray
+        Cage rotation frequency (signed, absolute), Hz. :attr:`ftf` is its magnitude.
+    ball_spin_hz : float or ndarray
+        Ball spin about its own axis relative to the cage (signed), Hz.
+    n_balls : int
+        Number of balls Z used.
+    diameter_ratio : float
+        γ = D cos α / d_m used, dimensionless.
+
+    Notes
+    -----
+    The derived properties: :attr:`bpfo`, :attr:`bpfi`, the ball-pass frequencies of the
+    outer and inner race, Hz; :attr:`bsf`, the ball spin frequency |ball_spin_hz|, Hz, and
+    :attr:`bsf2` = 2×BSF, the impact rate of a ball spall on both races.
     """
 
     inner_hz: float
@@ -89,28 +115,34 @@ class BearingFrequencies:
 
     @property
     def bsf(self):
-        """Ball spin frequency |f_b| (one point of a ball meets one race once), Hz."""
+        """Ball spin frequency |f_b|, Hz (one point of a ball meets one race once)."""
         return _as_freq(np.abs(self.ball_spin_hz))
 
     @property
     def bsf2(self):
-        """2×BSF: impact rate of a ball spall striking both races, Hz."""
+        """2×BSF, Hz: impact rate of a ball spall striking both races."""
         return _as_freq(2.0 * np.abs(self.ball_spin_hz))
 
     @property
     def relative_hz(self):
-        """|f_i − f_o|, the shaft speed relative to the housing, Hz."""
+        """Relative ring speed |f_i − f_o|, Hz: the shaft speed relative to the housing."""
         return _as_freq(np.abs(self.inner_hz - self.outer_hz))
 
     @property
     def varying_compliance_hz(self):
-        """Rate Z |f_c| at which balls pass a load fixed in space: the parametric
-        ("varying compliance") excitation of a healthy bearing, Hz."""
+        """Rate Z |f_c| at which balls pass a load fixed in space, Hz.
+
+        The parametric ("varying compliance") excitation of a healthy bearing.
+        """
         return _as_freq(self.n_balls * np.abs(self.cage_hz))
 
     @property
     def orders(self) -> BearingOrders:
-        """FTF, BPFO, BPFI, BSF and 2×BSF (each in Hz as given here) divided by |f_i − f_o|."""
+        """FTF, BPFO, BPFI, BSF and 2×BSF divided by |f_i − f_o| (each in Hz as given here).
+
+        Raises ValueError when inner_speed == outer_speed (no relative rotation: orders are
+        undefined).
+        """
         rel = self.relative_hz
         if np.any(np.asarray(rel) == 0.0):
             raise ValueError(
@@ -125,7 +157,18 @@ class BearingFrequencies:
         )
 
     def table(self) -> list[tuple[str, str, float, float]]:
-        """Rows (symbol, meaning, Hz, order) for display (scalar speeds only)."""
+        """Rows for display, one per characteristic frequency (scalar speeds only).
+
+        Returns
+        -------
+        list of (str, str, float, float)
+            (symbol, meaning, frequency in Hz, order) for FTF, BPFO, BPFI, BSF and 2×BSF.
+
+        Raises
+        ------
+        ValueError
+            If there is no relative rotation (see :attr:`orders`).
+        """
         o = self.orders
         return [
             ("FTF", "cage (fundamental train)", float(self.ftf), float(o.ftf)),
@@ -144,19 +187,35 @@ def bearing_frequencies(
     contact_angle: float | None = None,
     slip: float = 0.0,
 ) -> BearingFrequencies:
-    """Kinematic frequencies of ``bearing``.
+    """Kinematic frequencies of ``bearing`` (rolling without gross slip).
 
     Parameters
     ----------
     bearing : BallBearing
-    inner_speed, outer_speed : float or array
-        Ring angular speeds in rad/s, signed, the same positive sense for both.
+        The bearing.
+    inner_speed, outer_speed : float or array_like
+        Ring angular speeds, rad/s, signed, the same positive sense for both, at most 1e7
+        rad/s in magnitude; broadcast together. ``outer_speed`` defaults to 0.
     contact_angle : float, optional
-        Contact angle in rad, [0, π/2); defaults to ``bearing.contact_angle``.
+        Contact angle, rad, in [0, π/2); defaults to ``bearing.contact_angle``.
     slip : float, optional
-        Fraction [0, 0.5) by which the cage's speed relative to the outer ring, and the
-        balls' spin with it, fall short of pure rolling (real bearings: 0.01–0.02). It moves
-        FTF, BPFO, BPFI and BSF (as :func:`rotorlab.simulate_bearing`'s ``slip`` does).
+        Fraction in [0, 0.5) by which the cage's speed relative to the outer ring, and the
+        balls' spin with it, fall short of pure rolling (real bearings: 0.01–0.02); default 0.
+        It moves FTF, BPFO, BPFI and BSF (as :func:`rotorlab.simulate_bearing`'s ``slip``
+        does).
+
+    Returns
+    -------
+    BearingFrequencies
+        Floats for scalar speeds, arrays broadcast over the speeds otherwise.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a :class:`BallBearing`.
+    ValueError
+        If a speed is not finite or exceeds 1e7 rad/s, the speeds do not broadcast, or
+        ``contact_angle`` or ``slip`` is out of range.
     """
     if not isinstance(bearing, BallBearing):
         raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
@@ -191,9 +250,28 @@ def bearing_frequencies(
 class DefectLines:
     """Spectral lines of one defect: arrays of equal length, sorted by frequency.
 
-    frequency_hz : line frequencies (Hz, ≥ 0); harmonic : n of n × fundamental;
-    sideband : j of n × fundamental + j × modulation (0 for the carrier); label : text such
-    as "2×BPFI − 1×f_i". ``fundamental_hz`` and ``modulation_hz`` are the two generators.
+    Made by :func:`defect_lines`.
+
+    Attributes
+    ----------
+    defect : str
+        "outer", "inner", "ball" or "cage".
+    fundamental_name : str
+        Name of the fundamental, e.g. "BPFI" or "2×BSF".
+    fundamental_hz : float
+        Fundamental frequency (the first harmonic), Hz.
+    modulation_name : str
+        Name of the modulating frequency, e.g. "f_i" ("" when there is none).
+    modulation_hz : float
+        Modulating frequency, Hz (0 when there is none).
+    frequency_hz : ndarray
+        Line frequencies, Hz, ≥ 0.
+    harmonic : ndarray of int
+        n of n × fundamental.
+    sideband : ndarray of int
+        j of n × fundamental + j × modulation (0 for the carrier).
+    label : tuple of str
+        Text of each line, such as "2×BPFI − 1×f_i".
     """
 
     defect: str
@@ -222,11 +300,34 @@ def defect_lines(
 ) -> DefectLines:
     """Harmonics and sidebands produced by a localised defect under a load fixed in space.
 
-    ``defect`` is "outer" (lines n·BPFO, modulated at the outer-ring speed, i.e. none for a
-    stationary outer ring), "inner" (n·BPFI ± j·f_i), "ball" (2n·BSF ± j·FTF: a ball spall
-    strikes both races) or "cage" (n·FTF). A sideband that falls below 0 Hz is folded to
-    |f|, where a real signal shows it; with ``max_frequency`` (Hz) lines above it are
-    dropped.
+    A sideband that falls below 0 Hz is folded to |f|, where a real signal shows it.
+
+    Parameters
+    ----------
+    freqs : BearingFrequencies
+        Frequencies of one operating speed (scalar speeds).
+    defect : {"outer", "inner", "ball", "cage"}
+        "outer": lines n·BPFO, modulated at the outer-ring speed, i.e. none for a stationary
+        outer ring; "inner": n·BPFI ± j·f_i; "ball": 2n·BSF ± j·FTF (a ball spall strikes
+        both races); "cage": n·FTF (no sidebands).
+    n_harmonics : int, optional
+        Number of harmonics n, in [1, 1000]; default 3.
+    n_sidebands : int, optional
+        Sidebands j on each side of every harmonic, in [0, 1000]; default 2.
+    max_frequency : float, optional
+        Hz, > 0: lines above it are dropped. Default None (all kept).
+
+    Returns
+    -------
+    DefectLines
+        The lines, sorted by frequency.
+
+    Raises
+    ------
+    TypeError
+        If ``freqs`` is not the :class:`BearingFrequencies` of one operating speed.
+    ValueError
+        If ``defect`` is unknown or a count or ``max_frequency`` is out of range.
     """
     if not isinstance(freqs, BearingFrequencies) or np.ndim(freqs.cage_hz) != 0:
         raise TypeError("freqs must be the BearingFrequencies of one operating speed")
@@ -275,10 +376,24 @@ def defect_lines(
 
 @dataclass(frozen=True)
 class KinematicState:
-    """Angles (rad) of the bearing parts at time ``time`` (s), all measured from the same
-    fixed reference in the positive sense: ``inner``, ``outer`` ring angles, ``cage`` angle
-    of ball 0, ``ball_centres`` (Z,) angles of the ball centres, ``ball_spin`` absolute
-    rotation of every ball about its own centre (the same for all balls)."""
+    """Angles of the bearing parts at one instant.
+
+    All angles are measured from the same fixed reference in the positive sense. Made by
+    :func:`kinematic_state`.
+
+    Attributes
+    ----------
+    time : float
+        The instant, s.
+    inner, outer : float
+        Inner and outer ring angles, rad.
+    cage : float
+        Cage angle of ball 0, rad.
+    ball_centres : ndarray
+        (Z,) angles of the ball centres, rad.
+    ball_spin : float
+        Absolute rotation of every ball about its own centre (the same for all balls), rad.
+    """
 
     time: float
     inner: float
@@ -289,8 +404,30 @@ class KinematicState:
 
 
 def kinematic_state(freqs: BearingFrequencies, time: float) -> KinematicState:
-    """Where every part is at ``time`` (s) if all start at angle 0 at t = 0, rolling without
-    slip at the frequencies ``freqs`` (one operating speed)."""
+    """Where every part of the bearing is at time ``time``.
+
+    All parts start at angle 0 at t = 0 and turn at the frequencies ``freqs`` (rolling
+    without slip, or with the ``slip`` given to :func:`bearing_frequencies`).
+
+    Parameters
+    ----------
+    freqs : BearingFrequencies
+        Frequencies of one operating speed (scalar speeds).
+    time : float
+        Time, s, at most 1e9 in magnitude (negative times run backwards).
+
+    Returns
+    -------
+    KinematicState
+        The angles of rings, cage and balls, rad.
+
+    Raises
+    ------
+    TypeError
+        If ``freqs`` is not the :class:`BearingFrequencies` of one operating speed.
+    ValueError
+        If ``time`` is not finite or exceeds 1e9 s in magnitude.
+    """
     if not isinstance(freqs, BearingFrequencies) or np.ndim(freqs.cage_hz) != 0:
         raise TypeError("freqs must be the BearingFrequencies of one operating speed")
     t = v.bounded("time", time, MAX_TIME, "s", kind="real")

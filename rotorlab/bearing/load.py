@@ -35,9 +35,26 @@ MAX_COMPRESSION = 0.05
 
 
 def max_load(bearing: BallBearing, k_ball: float | None = None) -> float:
-    """The largest radial or axial load (N) the static solvers accept for ``bearing``:
-    Z·K·(0.05·D)^1.5 / 5, the load whose Stribeck estimate compresses the most loaded ball by
-    5 % of its diameter."""
+    """The largest radial or axial load the static solvers accept for a bearing.
+
+    Z·K·(0.05·D)^1.5 / 5: the load whose Stribeck estimate (Q_max ≈ 5F/Z) compresses the most
+    loaded ball by 5 % of its diameter, far beyond the static load rating, where Hertz theory
+    (small strains) has long stopped holding; 2.2e5 N radial for the 6206.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing.
+    k_ball : float, optional
+        Load–deflection constant of one ball between both races, N/m^1.5; default
+        :func:`~rotorlab.bearing.hertz.ball_stiffness` of ``bearing`` (not checked: pass it
+        only to save recomputing it).
+
+    Returns
+    -------
+    float
+        The load limit, N.
+    """
     k = ball_stiffness(bearing) if k_ball is None else k_ball
     return bearing.n_balls * k * (MAX_COMPRESSION * bearing.ball_diameter) ** 1.5 / 5.0
 
@@ -53,8 +70,22 @@ def _check_load(name: str, value, limit: float) -> float:
 
 
 def preload_force(bearing: BallBearing, k_ball: float) -> float:
-    """Σ of the ball loads the preload alone sets up, Z·K·(−P_d/2)^1.5 (0 with clearance), N:
-    the scale of the internal forces that the equilibrium residual is measured against."""
+    """Sum of the ball loads the preload alone sets up, Z·K·(−P_d/2)^1.5, N (0 with clearance).
+
+    The scale of the internal forces that the equilibrium residual is measured against.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing (its ``clearance`` P_d, negative for preload).
+    k_ball : float
+        Load–deflection constant of one ball between both races, N/m^1.5.
+
+    Returns
+    -------
+    float
+        The force, N, ≥ 0.
+    """
     return bearing.n_balls * k_ball * max(-0.5 * bearing.clearance, 0.0) ** 1.5
 
 
@@ -70,12 +101,40 @@ def _ball_angles(bearing: BallBearing, cage_angle: float) -> np.ndarray:
 
 def contact_forces(bearing: BallBearing, displacement, cage_angle: float = 0.0,
                    k_ball: float | None = None):
-    """Ball forces for a given inner-ring ``displacement`` (δ_x, δ_y[, δ_z]) in m.
+    """Ball forces on the inner ring for a given inner-ring displacement.
 
-    Returns (force (3,) exerted BY the balls ON the inner ring in N, Jacobian (3, 3) of that
-    force with respect to the displacement in N/m, per-ball deflection (Z,) in m, per-ball
-    load (Z,) in N, per-ball contact angle (Z,) in rad, per-ball stiffness (k_rr, k_ra, k_aa)
-    in the ball's radial–axial plane, N/m)."""
+    The force law of the module notes, evaluated without any checks (the solvers' inner
+    loop).
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing.
+    displacement : array_like
+        (δ_x, δ_y) or (δ_x, δ_y, δ_z) of the inner ring relative to the outer ring, m
+        (δ_z = 0 when omitted).
+    cage_angle : float, optional
+        Cage angle ψ_c of ball 0, rad from +x towards +y; default 0.
+    k_ball : float, optional
+        Load–deflection constant of one ball between both races, N/m^1.5; default
+        :func:`~rotorlab.bearing.hertz.ball_stiffness` of ``bearing``.
+
+    Returns
+    -------
+    force : ndarray
+        (3,) force exerted BY the balls ON the inner ring, N.
+    jacobian : ndarray
+        (3, 3) derivative of that force with respect to the displacement, N/m.
+    deflection : ndarray
+        (Z,) per-ball compression δ_j, m (negative = gap).
+    load : ndarray
+        (Z,) per-ball load Q_j, N.
+    contact_angle : ndarray
+        (Z,) per-ball contact angle α_j, rad.
+    ball_stiffness : tuple of ndarray
+        (k_rr, k_ra, k_aa), each (Z,): per-ball stiffness in the ball's radial–axial plane,
+        N/m.
+    """
     d = np.zeros(3)
     d[: len(displacement)] = displacement
     k = ball_stiffness(bearing) if k_ball is None else k_ball
@@ -112,12 +171,32 @@ def contact_forces(bearing: BallBearing, displacement, cage_angle: float = 0.0,
 
 @dataclass(frozen=True)
 class LoadDistribution:
-    """Equilibrium of a loaded bearing.
+    """Equilibrium of a loaded bearing, made by :func:`load_distribution`.
 
-    displacement : (δ_x, δ_y, δ_z) of the inner ring relative to the outer ring, m.
-    ball_angles, deflections (m, negative = gap), loads (N), contact_angles (rad): per ball.
-    stiffness : (3, 3) tangent stiffness ∂F/∂δ of the bearing at this point, N/m (x, y, z).
-    load : the applied (F_x, F_y, F_a), N. residual : equilibrium error, N.
+    Attributes
+    ----------
+    bearing : BallBearing
+        The bearing solved.
+    load : ndarray
+        The applied (F_x, F_y, F_a), N.
+    cage_angle : float
+        Cage angle ψ_c of ball 0, rad.
+    displacement : ndarray
+        (δ_x, δ_y, δ_z) of the inner ring relative to the outer ring, m.
+    ball_angles : ndarray
+        (Z,) angular positions ψ_j of the balls, rad.
+    deflections : ndarray
+        (Z,) ball compressions, m (negative = gap).
+    loads : ndarray
+        (Z,) ball loads, N.
+    contact_angles : ndarray
+        (Z,) contact angles, rad.
+    stiffness : ndarray
+        (3, 3) tangent stiffness ∂F/∂δ of the bearing at this point, N/m (x, y, z).
+    residual : float
+        Equilibrium error, N.
+    iterations : int
+        Newton iterations taken (0 for the unloaded bearing with clearance).
     """
 
     bearing: BallBearing
@@ -144,16 +223,17 @@ class LoadDistribution:
 
     @property
     def radial_displacement(self) -> float:
-        """|(δ_x, δ_y)|, m."""
+        """Radial displacement δ_r = |(δ_x, δ_y)| of the inner ring, m."""
         return float(np.hypot(*self.displacement[:2]))
 
     @property
     def load_zone_half_angle(self) -> float:
-        """Half-width ψ_l (rad) of the continuous load zone about the ring's radial
-        displacement δ_r: a ball at φ from it is compressed when
-        (A − P_d/2 + δ_r cos φ)² + δ_z² > A², i.e. cos φ > (√(A² − δ_z²) − A + P_d/2)/δ_r
-        (Harris eq. 7.6, cos ψ_l = (P_d/2)/δ_r, without axial displacement). π when every
-        ball is loaded."""
+        """Half-width ψ_l of the continuous load zone about the ring's radial displacement δ_r, rad.
+
+        A ball at φ from δ_r is compressed when (A − P_d/2 + δ_r cos φ)² + δ_z² > A², i.e.
+        cos φ > (√(A² − δ_z²) − A + P_d/2)/δ_r (Harris eq. 7.6, cos ψ_l = (P_d/2)/δ_r, without
+        axial displacement). π when every ball is loaded.
+        """
         a = self.bearing.groove_center_distance
         dz = abs(float(self.displacement[2]))
         threshold = (math.sqrt(a * a - dz * dz) if dz < a else 0.0) - a + self.clearance_gap
@@ -165,13 +245,29 @@ class LoadDistribution:
 
     @property
     def clearance_gap(self) -> float:
-        """Radial clearance P_d/2 (negative under preload), m."""
+        """Radial clearance P_d/2, m (negative under preload)."""
         return 0.5 * self.bearing.clearance
 
     @property
+    def stribeck_number(self) -> float:
+        """Z·Q_max/F_r, dimensionless, F_r the radial load (N).
+
+        How many times the mean share F_r/Z the most loaded ball carries. Stribeck's 4.37 for many
+        balls at zero clearance (1/J_r(0.5), Harris & Kotzalas Table 7.1); designers take ≈ 5 to
+        allow for clearance. math.inf without radial load, where it is undefined.
+        """
+        radial_load = float(np.hypot(*self.load[:2]))
+        if radial_load == 0.0:
+            return math.inf
+        return self.bearing.n_balls * self.max_ball_load / radial_load
+
+    @property
     def load_distribution_factor(self) -> float:
-        """ε = ½(1 − P_d/(2δ_r)) (Harris eq. 7.5): 0.5 for zero clearance, < 0.5 with
-        clearance, > 0.5 with preload."""
+        """Load distribution factor ε = ½(1 − P_d/(2δ_r)), dimensionless (Harris eq. 7.5).
+
+        0.5 for zero clearance, < 0.5 with clearance, > 0.5 with preload; math.inf without radial
+        displacement (δ_r = 0), where it is undefined.
+        """
         dr = self.radial_displacement
         return 0.5 * (1.0 - self.clearance_gap / dr) if dr > 0 else math.inf
 
@@ -186,14 +282,44 @@ def load_distribution(
     cage_angle: float = 0.0,
     max_iter: int = 100,
 ) -> LoadDistribution:
-    """Static equilibrium of ``bearing`` under ``radial_load`` (N, ≥ 0) acting on the inner
-    ring in the direction ``load_angle`` (rad from +x; default −y, i.e. gravity) and
-    ``axial_load`` (N, ≥ 0, along +z), with the balls at ``cage_angle`` (rad).
+    """Static equilibrium of a bearing under radial and axial load on the inner ring.
 
-    Zero load with clearance leaves the ring free inside the clearance: the centred position
-    is returned with no ball loaded. A deep-groove bearing with clearance cannot carry an
-    axial load alone before the clearance is taken up: the solution then finds the axial
-    offset at which the balls engage."""
+    Solved by Newton's method with the analytic Jacobian and a backtracking line search (module
+    notes). Zero load with clearance leaves the ring free inside the clearance: the centred
+    position is returned with no ball loaded. A deep-groove bearing with clearance cannot carry
+    an axial load alone before the clearance is taken up: the solution then finds the axial
+    offset at which the balls engage.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing.
+    radial_load : float, optional
+        Radial load on the inner ring, N, in [0, :func:`max_load`] (a larger load would
+        compress a ball by more than 0.05·D, far outside Hertz theory); default 0.
+    axial_load : float, optional
+        Axial load along +z, N, in [0, :func:`max_load`]; default 0.
+    load_angle : float, optional
+        Direction of the radial load, rad from +x (any finite value); default −π/2, i.e. −y
+        (gravity).
+    cage_angle : float, optional
+        Cage angle ψ_c of ball 0, rad (any finite value); default 0.
+    max_iter : int, optional
+        Largest number of Newton iterations, in [1, 10000]; default 100.
+
+    Returns
+    -------
+    LoadDistribution
+        The equilibrium, with the tangent stiffness there.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a :class:`BallBearing`.
+    ValueError
+        If a load or ``max_iter`` is out of range, or equilibrium is not reached in
+        ``max_iter`` iterations (or the contact forces overflow on the way).
+    """
     v.instance("bearing", bearing, BallBearing)
     k = ball_stiffness(bearing)
     limit = max_load(bearing, k)
@@ -290,13 +416,39 @@ def solve_contact_statics(stiffness, load, links, start, *, max_iter: int = 100,
                           rtol: float = 1e-10):
     """Static equilibrium of a linear structure joined to ball bearings: K q = f + Σ F_b(q).
 
-    stiffness (n, n) N/m and load (n,) N of the linear part; ``links`` a list of
-    (bearing, shaft, ground): the inner ring moves with the two DOFs ``shaft`` (indices of
-    x, y), the outer ring with ``ground`` (two indices, e.g. a housing) or stands still
-    (None); ``start`` (n,) the first guess, which should put the journals at their races.
     Newton's method with the analytic contact Jacobians (:func:`contact_forces`, clearance
-    included) and a backtracking line search. Returns (q (n,), the ball forces on each
-    shaft (n_links, 2) in N); raises ValueError when it does not converge."""
+    included) and a backtracking line search; a weak spring (1 kN/m) in the step's Jacobian
+    keeps it defined while a journal floats inside its clearance.
+
+    Parameters
+    ----------
+    stiffness : array_like
+        (n, n) stiffness matrix K of the linear part, N/m.
+    load : array_like
+        (n,) load vector f of the linear part, N.
+    links : list of (BallBearing, sequence of int, sequence of int or None)
+        (bearing, shaft, ground) per bearing: the inner ring moves with the two DOFs ``shaft``
+        (indices of x, y), the outer ring with ``ground`` (two indices, e.g. a housing) or
+        stands still (None).
+    start : array_like
+        (n,) first guess, m (and rad); it should put the journals at their races.
+    max_iter : int, optional
+        Largest number of Newton steps, in [1, 10000]; default 100.
+    rtol : float, optional
+        Residual accepted, relative to max(|f|, 1 N), in [1e-15, 1e-2]; default 1e-10.
+
+    Returns
+    -------
+    q : ndarray
+        (n,) static displacement.
+    forces : ndarray
+        (n_links, 2) ball forces on each shaft, N (x, y).
+
+    Raises
+    ------
+    ValueError
+        If ``max_iter`` or ``rtol`` is out of range, or the iteration does not converge.
+    """
     K = np.asarray(stiffness, dtype=float)
     f = np.asarray(load, dtype=float)
     max_iter = v.iterations("max_iter", max_iter)

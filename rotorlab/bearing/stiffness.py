@@ -12,18 +12,46 @@ from .. import _validate as v
 from .._blas import single_threaded_blas
 from .geometry import BallBearing
 from .hertz import ball_stiffness
-from .load import _TOL_ABS, _TOL_REL, contact_forces, load_distribution
+from .load import (
+    _TOL_ABS,
+    _TOL_REL,
+    _check_load,
+    contact_forces,
+    load_distribution,
+    max_load,
+)
 
 
 @dataclass(frozen=True)
 class BearingStiffness:
-    """Tangent stiffness of ``bearing`` under ``load`` (F_x, F_y, F_a in N).
+    """Tangent stiffness of ``bearing`` under ``load``.
 
-    radial : (2, 2) N/m on (x, y) — at ``cage_angle``, or averaged over one ball pitch when
-        ``cage_averaged``; matrix : the full (3, 3) on (x, y, z) likewise; tilt : (5, 5) on
-        (x, y, z, θ_x, θ_y) (N/m, N/rad, N·m/rad) when asked for, else None.
-    cage_angles (n,) rad and radial_vs_angle (n, 2, 2) N/m: the variation over one ball pitch
-    (the parametric "varying compliance" excitation of the shaft).
+    Made by :func:`bearing_stiffness` or :func:`stiffness_over_pitch`.
+
+    Attributes
+    ----------
+    bearing : BallBearing
+        The bearing.
+    load : ndarray
+        The applied (F_x, F_y, F_a), N.
+    cage_averaged : bool
+        Whether ``radial``, ``matrix`` and ``tilt`` are averaged over one ball pitch.
+    radial : ndarray
+        (2, 2) stiffness on (x, y), N/m — at the first cage angle sampled (``cage_angle``), or
+        averaged over one ball pitch when ``cage_averaged``.
+    matrix : ndarray
+        The full (3, 3) stiffness on (x, y, z), N/m, likewise.
+    tilt : ndarray or None
+        (5, 5) stiffness on (x, y, z, θ_x, θ_y) (N/m, N/rad, N·m/rad) when asked for, else
+        None.
+    cage_angles : ndarray
+        (n,) cage angles sampled over one ball pitch, rad.
+    radial_vs_angle : ndarray
+        (n, 2, 2) radial stiffness at each of them, N/m: the variation over one ball pitch
+        (the parametric "varying compliance" excitation of the shaft).
+    displacements : ndarray
+        (n, 3) equilibrium displacement (δ_x, δ_y, δ_z) of the inner ring at each cage angle,
+        m.
     """
 
     bearing: BallBearing
@@ -38,17 +66,110 @@ class BearingStiffness:
 
     @property
     def kxx(self) -> float:
+        """Direct radial stiffness k_xx, N/m (``radial[0, 0]``)."""
         return float(self.radial[0, 0])
 
     @property
     def kyy(self) -> float:
+        """Direct radial stiffness k_yy, N/m (``radial[1, 1]``)."""
         return float(self.radial[1, 1])
 
     @property
     def variation(self) -> float:
-        """Peak-to-peak variation of k_yy over a ball pitch relative to its mean."""
+        """Peak-to-peak variation of k_yy over a ball pitch relative to its mean, dimensionless.
+
+        0 when the mean is not positive.
+        """
         k = self.radial_vs_angle[:, 1, 1]
         return float((k.max() - k.min()) / k.mean()) if k.mean() > 0 else 0.0
+
+    @property
+    def mean_radial(self) -> np.ndarray:
+        """(2, 2) radial stiffness on (x, y) averaged over the cage angles sampled, N/m.
+
+        The average over one ball pitch, what a shaft model that ignores the ball passes sees;
+        the same as ``radial`` when ``cage_averaged``.
+        """
+        return self.radial_vs_angle.mean(axis=0)
+
+    def rotated(self, angle: float) -> BearingStiffness:
+        """This stiffness for the same load turned about the bearing axis, cage angles with it.
+
+        The bearing is axisymmetric but for the ball positions, so turning the load and the balls
+        together turns the equilibrium rigidly: K(θ + angle, ψ + angle) = R K(θ, ψ) Rᵀ exactly, R
+        the rotation by ``angle`` on (x, y, z), and on (x, y, z, θ_x, θ_y) for ``tilt`` (the tilts
+        turn as a vector, like x and y). A change of load direction thus costs no new equilibria.
+
+        Parameters
+        ----------
+        angle : float
+            The turn, rad, from +x towards +y (any finite value).
+
+        Returns
+        -------
+        BearingStiffness
+            load (N), radial/matrix/tilt (N/m, N/rad, N·m/rad), cage_angles (rad),
+            radial_vs_angle (N/m) and displacements (m) turned.
+
+        Raises
+        ------
+        TypeError, ValueError
+            If ``angle`` is not a finite real number.
+        """
+        angle = v.real("angle", angle, "rad")
+        c, s = math.cos(angle), math.sin(angle)
+        r2 = np.array([[c, -s], [s, c]])
+        r3 = np.eye(3)
+        r3[:2, :2] = r2
+        tilt = None
+        if self.tilt is not None:
+            r5 = np.eye(5)
+            r5[:2, :2] = r2
+            r5[3:, 3:] = r2
+            tilt = r5 @ self.tilt @ r5.T
+        return replace(self, load=r3 @ self.load, radial=r2 @ self.radial @ r2.T,
+                       matrix=r3 @ self.matrix @ r3.T, tilt=tilt,
+                       cage_angles=self.cage_angles + angle,
+                       radial_vs_angle=np.einsum("ij,njk,lk->nil", r2, self.radial_vs_angle,
+                                                 r2),
+                       displacements=self.displacements @ r3.T)
+
+
+def zero_round_off(stiffness, relative_tolerance: float = 1e-9) -> np.ndarray:
+    """A stiffness with its round-off set to exactly 0.
+
+    The couplings that the symmetry of a ball set makes vanish (k_xy with a ball under the
+    load, or averaged over a pitch) come out of the sums over the balls as round-off, about
+    1e-16 of the largest term; a real coupling below 1e-9 of it is below what the equilibrium
+    resolves (its residual tolerance is 1e-10 of the load). Tables then show such terms as 0
+    instead of a meaningless ±1e-16.
+
+    Parameters
+    ----------
+    stiffness : array_like
+        Any shape, at least one term, finite; N/m (or any one unit).
+    relative_tolerance : float, optional
+        Terms smaller in magnitude than this × the largest are zeroed; in [0, 1), default
+        1e-9.
+
+    Returns
+    -------
+    ndarray
+        A copy of ``stiffness`` (same unit), the small terms 0.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``stiffness`` is not a non-empty array of finite real numbers, or
+        ``relative_tolerance`` lies outside [0, 1).
+    """
+    k = v.real_array("stiffness", stiffness)
+    if k.size == 0:
+        raise ValueError("stiffness must hold at least one term, got an empty array")
+    tol = v.in_range("relative_tolerance", relative_tolerance, 0.0, 1.0, high_open=True)
+    k = np.array(k, dtype=float)  # a copy: the caller's matrix stays as computed
+    k[np.abs(k) < tol * np.abs(k).max()] = 0.0
+    return k
 
 
 def _tilt_matrix(bearing, displacement, cage_angle, k_ball):
@@ -68,6 +189,21 @@ def _tilt_matrix(bearing, displacement, cage_angle, k_ball):
             + np.einsum("j,ja,jb->ab", kaa, t_ax, t_ax))
 
 
+def _cage_angles_over_pitch(bearing: BallBearing, start: float, n: int) -> np.ndarray:
+    """``n`` equally spaced cage angles over one ball pitch 2π/Z from ``start`` (rad)."""
+    pitch = 2.0 * math.pi / bearing.n_balls
+    return start + pitch * np.arange(n) / n
+
+
+def _no_contact_error(bearing: BallBearing, radial_load: float, axial_load: float) -> ValueError:
+    """The error of a stiffness asked for where no ball touches at any cage angle."""
+    return ValueError(
+        f"radial_load={radial_load:.6g} N, axial_load={axial_load:.6g} N: no ball touches "
+        f"(radial clearance {0.5 * bearing.clearance * 1e6:.3g} µm), so the bearing has "
+        "no stiffness at this load; give a load, or a preload (negative clearance)"
+    )
+
+
 def bearing_stiffness(
     bearing: BallBearing,
     radial_load: float = 0.0,
@@ -79,28 +215,57 @@ def bearing_stiffness(
     n_angles: int = 16,
     include_tilt: bool = False,
 ) -> BearingStiffness:
-    """Tangent stiffness of ``bearing`` at the static equilibrium under ``radial_load`` (N) in
-    the direction ``load_angle`` and ``axial_load`` (N). The variation over one ball pitch is
-    sampled at ``n_angles`` cage angles; ``cage_averaged`` returns the mean over them.
+    """Tangent stiffness of a bearing at its static equilibrium under load.
 
-    Raises ValueError when no ball touches (zero load inside the clearance): the bearing has
-    no stiffness there, and a linear model cannot represent it."""
+    The equilibrium (:func:`~rotorlab.bearing.load.load_distribution`) is solved at
+    ``n_angles`` cage angles over one ball pitch; the stiffness is taken at the first of them,
+    or averaged over them with ``cage_averaged``.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing.
+    radial_load : float, optional
+        Radial load on the inner ring, N, in [0, :func:`~rotorlab.bearing.load.max_load`];
+        default 0.
+    axial_load : float, optional
+        Axial load, N, in the same range; default 0.
+    load_angle : float, optional
+        Direction of the radial load, rad from +x towards +y; default −π/2 (−y).
+    cage_angle : float, optional
+        The first of the cage angles sampled, rad; default 0.
+    cage_averaged : bool, optional
+        Return the mean over the cage angles instead of the stiffness at ``cage_angle``
+        (default False).
+    n_angles : int, optional
+        Cage angles sampled over one ball pitch 2π/Z, in [1, 10000]; default 16.
+    include_tilt : bool, optional
+        Also compute the (5, 5) stiffness with the tilts θ_x, θ_y (default False).
+
+    Returns
+    -------
+    BearingStiffness
+        The stiffness and its variation over one ball pitch.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a :class:`BallBearing` or a flag is not a bool.
+    ValueError
+        If an argument is out of range, or no ball touches (zero load inside the clearance):
+        the bearing has no stiffness there, and a linear model cannot represent it.
+    """
     if not isinstance(bearing, BallBearing):
         raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
     n = v.integer("n_angles", n_angles, 1, 10_000)
     cage_angle = v.real("cage_angle", cage_angle, "rad")
     cage_averaged = v.flag("cage_averaged", cage_averaged)
     include_tilt = v.flag("include_tilt", include_tilt)
-    pitch = 2.0 * math.pi / bearing.n_balls
-    angles = cage_angle + pitch * np.arange(n) / n
+    angles = _cage_angles_over_pitch(bearing, cage_angle, n)
     results = [load_distribution(bearing, radial_load, axial_load=axial_load,
                                  load_angle=load_angle, cage_angle=a) for a in angles]
     if all(r.n_loaded == 0 for r in results):
-        raise ValueError(
-            f"radial_load={radial_load:.6g} N, axial_load={axial_load:.6g} N: no ball touches "
-            f"(radial clearance {0.5 * bearing.clearance * 1e6:.3g} µm), so the bearing has "
-            "no stiffness at this load; give a load, or a preload (negative clearance)"
-        )
+        raise _no_contact_error(bearing, radial_load, axial_load)
     mats = np.array([r.stiffness for r in results])
     chosen = mats.mean(axis=0) if cage_averaged else mats[0]
     tilt = None
@@ -114,11 +279,84 @@ def bearing_stiffness(
                             np.array([r.displacement for r in results]))
 
 
+def stiffness_over_pitch(
+    bearing: BallBearing,
+    radial_load: float = 0.0,
+    *,
+    axial_load: float = 0.0,
+    load_angle: float = -0.5 * math.pi,
+    cage_angle: float = 0.0,
+    n_angles: int = 16,
+) -> BearingStiffness:
+    """The tangent stiffness over one ball pitch, its equilibria solved together.
+
+    The result of :func:`bearing_stiffness` (not cage-averaged, without tilt) at the same
+    arguments, to the equilibrium tolerance (1e-10 of the load), for the cost of about one
+    equilibrium instead of ``n_angles``: :func:`clearance_sweep` solves them at once.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing.
+    radial_load : float, optional
+        N, in [0, :func:`~rotorlab.bearing.load.max_load`] (the largest load the bearing's
+        Hertz contacts represent); default 0.
+    axial_load : float, optional
+        N, in the same range; default 0.
+    load_angle : float, optional
+        Direction of the radial load, rad from +x towards +y; default −π/2 (−y).
+    cage_angle : float, optional
+        The first of the cage angles sampled, rad; default 0.
+    n_angles : int, optional
+        Cage angles sampled over one ball pitch 2π/Z, in [1, 10000]; default 16.
+
+    Returns
+    -------
+    BearingStiffness
+        radial and matrix at ``cage_angle`` (N/m), cage_angles (rad), radial_vs_angle (N/m)
+        and displacements (m) at each sample.
+
+    Raises
+    ------
+    TypeError, ValueError
+        An argument of the wrong type or outside its range, named; ValueError too when no
+        ball touches at any cage angle (zero load inside the clearance): the bearing has no
+        stiffness there.
+    """
+    v.instance("bearing", bearing, BallBearing)
+    n = v.integer("n_angles", n_angles, 1, 10_000)
+    cage_angle = v.real("cage_angle", cage_angle, "rad")
+    theta = v.real("load_angle", load_angle, "rad")
+    limit = max_load(bearing)
+    fr = _check_load("radial_load", radial_load, limit)
+    fa = _check_load("axial_load", axial_load, limit)
+    angles = _cage_angles_over_pitch(bearing, cage_angle, n)
+    # clearance_sweep measures the cage position from the load line
+    sweep = clearance_sweep(bearing, fr, [bearing.clearance], axial_load=fa, load_angle=theta,
+                            cage_offsets=angles - theta)
+    if not sweep.loaded.any():
+        raise _no_contact_error(bearing, fr, fa)
+    mats = sweep.stiffness[0]
+    load = np.array([fr * math.cos(theta), fr * math.sin(theta), fa])
+    return BearingStiffness(bearing, load, False, mats[0, :2, :2].copy(), mats[0], None, angles,
+                            mats[:, :2, :2], sweep.displacements[0])
+
+
 @dataclass(frozen=True)
 class VaryingCompliance:
-    """How the inner ring moves under a constant load as the balls roll through one pitch:
-    ``cage_angles`` (n,) rad, ``displacement`` (n, 2) m, and the peak-to-peak of the
-    displacement along the load (m). It repeats at the ball-pass frequency."""
+    """How the inner ring moves under a constant load as the balls roll through one pitch.
+
+    The motion repeats at the ball-pass frequency. Made by :func:`varying_compliance`.
+
+    Attributes
+    ----------
+    cage_angles : ndarray
+        (n,) cage angles over one pitch, rad.
+    displacement : ndarray
+        (n, 2) inner-ring displacement (δ_x, δ_y) at each, m.
+    peak_to_peak : float
+        Peak-to-peak of the displacement along the load, m.
+    """
 
     cage_angles: np.ndarray
     displacement: np.ndarray
@@ -127,9 +365,34 @@ class VaryingCompliance:
 
 def varying_compliance(bearing: BallBearing, radial_load: float, *, n_angles: int = 64,
                        load_angle: float = -0.5 * math.pi) -> VaryingCompliance:
-    """Quasi-static displacement of the inner ring over one ball pitch under a constant
-    ``radial_load`` (N): its peak-to-peak (along the load) is the size of the parametric
-    varying-compliance vibration."""
+    """Quasi-static displacement of the inner ring over one ball pitch under a constant load.
+
+    Its peak-to-peak (along the load) is the size of the parametric varying-compliance
+    vibration.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing.
+    radial_load : float
+        Radial load, N, in [0, :func:`~rotorlab.bearing.load.max_load`].
+    n_angles : int, optional
+        Cage angles sampled over one pitch, in [2, 100000]; default 64.
+    load_angle : float, optional
+        Direction of the load, rad from +x towards +y; default −π/2 (−y).
+
+    Returns
+    -------
+    VaryingCompliance
+        The displacements and their peak-to-peak along the load.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a :class:`BallBearing`.
+    ValueError
+        If an argument is out of range or an equilibrium is not reached.
+    """
     v.instance("bearing", bearing, BallBearing)
     n = v.integer("n_angles", n_angles, 2, 100_000)
     load_angle = v.real("load_angle", load_angle, "rad")
@@ -145,12 +408,35 @@ def varying_compliance(bearing: BallBearing, radial_load: float, *, n_angles: in
 class ClearanceSweep:
     """The varying compliance of one bearing under one load against its clearance.
 
-    clearances (n,) m, diametral (negative = preload); cage_offsets (m,) rad, the cage
-    positions sampled, from a ball under the load (0) to two balls straddling it (half a
-    pitch); displacements (n, m, 3) m and stiffness (n, m, 3, 3) N/m, the inner ring's
-    equilibrium and the tangent stiffness ∂F/∂δ there (as :func:`rotorlab.load_distribution`);
-    loaded (n, m) the balls in contact; peak_to_peak (n,) m of the ring's motion along the
-    load over one pitch; n_loaded (n, 2) the fewest and most loaded balls over it."""
+    Made by :func:`clearance_sweep`; n clearances, m cage positions.
+
+    Attributes
+    ----------
+    bearing : BallBearing
+        The bearing (at its own clearance).
+    radial_load : float
+        Radial load, N.
+    axial_load : float
+        Axial load, N.
+    load_angle : float
+        Direction of the radial load, rad from +x.
+    clearances : ndarray
+        (n,) diametral clearances, m (negative = preload).
+    cage_offsets : ndarray
+        (m,) cage positions sampled, rad from the load line: by default from a ball under the
+        load (0) to two balls straddling it (half a pitch).
+    displacements : ndarray
+        (n, m, 3) the inner ring's equilibrium (δ_x, δ_y, δ_z), m.
+    stiffness : ndarray
+        (n, m, 3, 3) the tangent stiffness ∂F/∂δ there, N/m (as
+        :func:`rotorlab.load_distribution`).
+    loaded : ndarray of int
+        (n, m) the number of balls in contact.
+    peak_to_peak : ndarray
+        (n,) peak-to-peak of the ring's motion along the load over the cage positions, m.
+    n_loaded : ndarray of int
+        (n, 2) the fewest and most loaded balls over them.
+    """
 
     bearing: BallBearing
     radial_load: float
@@ -221,25 +507,62 @@ def clearance_sweep(
     cage_offsets=None,
     max_iter: int = 100,
 ) -> ClearanceSweep:
-    """The varying compliance of ``bearing`` under a constant ``radial_load`` (N, along
-    ``load_angle``) and ``axial_load`` (N) for each of ``clearances`` (m, diametral; negative
-    = preload): how far the inner ring moves along the load as the balls roll through one
-    pitch, and how many balls carry it.
+    """The varying compliance of a bearing under a constant load for each of several clearances.
+
+    How far the inner ring moves along the load as the balls roll through one pitch, and how
+    many balls carry it.
 
     The ball set is mirror-symmetric about the load line when a ball sits under the load and
-    again half a pitch later, so the motion along the load is an even, pitch-periodic
-    function of the cage offset: ``n_offsets`` cage positions from 0 to half a pitch cover it.
-    Its extremes sit at those two positions except near the clearances where they swap,
-    where this underestimates the full-pitch :func:`varying_compliance` by a few nm.
-    ``cage_offsets`` (rad from the load line) samples other cage positions instead, e.g. a
-    whole pitch for the stiffness's variation (:func:`bearing_stiffness`'s). Each
-    point is the equilibrium :func:`rotorlab.load_distribution` finds (same Newton method,
-    tolerance and result), all ``len(clearances) × n_offsets`` of them solved together, so
-    a sweep of 41 clearances costs about as much as a few single equilibria."""
+    again half a pitch later, so the motion along the load is an even, pitch-periodic function
+    of the cage offset: ``n_offsets`` cage positions from 0 to half a pitch cover it. Its
+    extremes sit at those two positions except near the clearances where they swap, where this
+    underestimates the full-pitch :func:`varying_compliance` by a few nm. Each point is the
+    equilibrium :func:`rotorlab.load_distribution` finds (same Newton method, tolerance and
+    result), all ``len(clearances) × n_offsets`` of them solved together, so a sweep of 41
+    clearances costs about as much as a few single equilibria.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing; its own clearance is replaced by each of ``clearances``.
+    radial_load : float
+        Radial load, N, in [0, :func:`~rotorlab.bearing.load.max_load`] (the largest load
+        the bearing's Hertz contacts represent, as for
+        :func:`~rotorlab.bearing.load.load_distribution`).
+    clearances : array_like
+        (n,) diametral clearances, m (negative = preload), non-empty 1-D; each must be valid
+        for the bearing (see :class:`BallBearing`: in (−0.02·D, 2A)).
+    axial_load : float, optional
+        Axial load, N, in the same range; default 0.
+    load_angle : float, optional
+        Direction of the radial load, rad from +x towards +y; default −π/2 (−y).
+    n_offsets : int, optional
+        Cage positions from 0 to half a pitch, in [2, 1000]; default 3. Ignored when
+        ``cage_offsets`` is given.
+    cage_offsets : array_like, optional
+        Cage positions to sample instead, rad from the load line, non-empty 1-D: e.g. a whole
+        pitch for the stiffness's variation (:func:`bearing_stiffness`'s).
+    max_iter : int, optional
+        Largest number of Newton iterations, in [1, 10000]; default 100.
+
+    Returns
+    -------
+    ClearanceSweep
+        Displacements, stiffnesses and loaded balls at every clearance and cage position.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a :class:`BallBearing`.
+    ValueError
+        If an argument is out of range, a clearance is invalid for the bearing, or
+        equilibrium is not reached in ``max_iter`` iterations.
+    """
     if not isinstance(bearing, BallBearing):
         raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
-    fr = v.non_negative("radial_load", radial_load, "N")
-    fa = v.non_negative("axial_load", axial_load, "N")
+    limit = max_load(bearing)
+    fr = _check_load("radial_load", radial_load, limit)
+    fa = _check_load("axial_load", axial_load, limit)
     theta = v.real("load_angle", load_angle, "rad")
     n_off = v.integer("n_offsets", n_offsets, 2, 1000)
     if cage_offsets is not None:

@@ -12,13 +12,41 @@ from ..rotor.model import Rotor
 
 
 def check_rotor(rotor) -> Rotor:
+    """The argument ``rotor``, checked to be a :class:`~rotorlab.rotor.model.Rotor`.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor to analyse.
+
+    Returns
+    -------
+    Rotor
+        ``rotor`` itself.
+
+    Raises
+    ------
+    TypeError
+        If ``rotor`` is not a Rotor.
+    """
     if not isinstance(rotor, Rotor):
         raise TypeError(f"rotor must be a rotorlab Rotor, got {type(rotor).__name__}")
     return rotor
 
 
 def check_free_dofs(rotor: Rotor) -> None:
-    """Refuse a rotor whose joints fix every degree of freedom: it has nothing to move."""
+    """Refuse a rotor whose joints fix every degree of freedom: it has nothing to move.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor to analyse.
+
+    Raises
+    ------
+    ValueError
+        If no DOF is left free by the joints.
+    """
     if rotor.assembled.free.size == 0:
         raise ValueError(f"rotor: its joints fix all {rotor.assembled.M.shape[0]} degrees of "
                          "freedom, so it has no free degree of freedom to analyse (no modes, "
@@ -26,9 +54,35 @@ def check_free_dofs(rotor: Rotor) -> None:
 
 
 def solve_dynamic(matrix, rhs, name: str, value, unit: str):
-    """Solve the dynamic-stiffness system; a singular one (an undamped resonance, or the
-    rigid-body modes of an unsupported rotor at zero frequency) is a ValueError naming the
-    argument ``name`` = ``value`` that put it there."""
+    """Solve the dynamic-stiffness system ``matrix @ x = rhs``.
+
+    A singular system (an undamped resonance, or the rigid-body modes of an unsupported rotor
+    at zero frequency) is a ValueError naming the argument ``name`` = ``value`` that put it
+    there.
+
+    Parameters
+    ----------
+    matrix : ndarray
+        (n, n) dynamic stiffness, complex, SI.
+    rhs : ndarray
+        (n,) or (n, k) right-hand side.
+    name : str
+        Name of the argument that set the frequency or speed (for the message).
+    value : float
+        Its value (for the message).
+    unit : str
+        Its unit (for the message).
+
+    Returns
+    -------
+    ndarray
+        The solution, shaped like ``rhs``.
+
+    Raises
+    ------
+    ValueError
+        If the system is singular or the solution not finite.
+    """
     try:
         with np.errstate(all="ignore"):
             out = np.linalg.solve(matrix, rhs)
@@ -44,12 +98,44 @@ def solve_dynamic(matrix, rhs, name: str, value, unit: str):
 
 
 def check_speed(speed) -> float:
-    """A rotational speed in rad/s: finite, ≥ 0 and at most MAX_SPEED."""
+    """A rotational speed, checked.
+
+    Parameters
+    ----------
+    speed : float
+        Speed, rad/s: finite, 0 or in [1e-23, 1e7] (at most MAX_SPEED).
+
+    Returns
+    -------
+    float
+        ``speed`` as a float.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``speed`` is not a real number in that range.
+    """
     return v.speed("speed", speed)
 
 
 def check_speeds(speeds) -> np.ndarray:
-    """A 1-D array of speeds in rad/s: finite, ≥ 0, strictly increasing."""
+    """A 1-D array of speeds, checked.
+
+    Parameters
+    ----------
+    speeds : array_like
+        Speeds, rad/s: non-empty, 1-D, finite, in [0, 1e7], strictly increasing.
+
+    Returns
+    -------
+    ndarray
+        ``speeds`` as a float array.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``speeds`` is not such an array.
+    """
     s = v.real_array("speeds", speeds, "rad/s")
     if s.ndim != 1 or s.size == 0:
         raise ValueError(f"speeds must be a non-empty 1-D array, got shape {s.shape}")
@@ -68,7 +154,26 @@ def check_speeds(speeds) -> np.ndarray:
 
 
 def dof_index(rotor: Rotor, dof) -> int:
-    """Global DOF index from an int or a (node, name) pair, name in u_x, u_y, phi_x, phi_y."""
+    """Global DOF index from an int or a (node, name) pair.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    dof : int or (int, str)
+        A global index in [0, n_dofs − 1], or (node, name) with node in [0, n_nodes − 1] and
+        name one of "u_x", "u_y", "phi_x", "phi_y".
+
+    Returns
+    -------
+    int
+        Index into the rotor's full (assembled) DOFs.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``dof`` is neither form or out of range.
+    """
     n = rotor.assembled.M.shape[0]
     if isinstance(dof, tuple):
         if len(dof) != 2:
@@ -126,11 +231,25 @@ def _is_modal_basis(M, K) -> bool:
 
 
 def state_space_eig(M, K, C):
-    """Eigenvalues and (displacement part of) eigenvectors of M q̈ + C q̇ + K q = 0, for the
-    eigenvalues with positive imaginary part (one of each conjugate pair), sorted by |λ|.
+    """Eigen-solution of M q̈ + C q̇ + K q = 0.
 
-    Without dissipation (C skew-symmetric, i.e. gyroscopic only) and with K positive
-    definite the Hermitian form of :func:`_gyroscopic_eig` is used."""
+    The eigenvalues with positive imaginary part (one of each conjugate pair), sorted by |λ|.
+    Without dissipation (C skew-symmetric, i.e. gyroscopic only) and with K positive definite
+    the Hermitian form of ``_gyroscopic_eig`` (Meirovitch's) is used; otherwise the first-order
+    form, or the generalised problem when M is singular (a massless DOF).
+
+    Parameters
+    ----------
+    M, K, C : ndarray
+        (n, n) mass, stiffness and velocity (damping + Ω·gyroscopic) matrices, SI.
+
+    Returns
+    -------
+    lam : ndarray
+        Complex eigenvalues λ, rad/s (ω = Im λ), sorted by |λ|.
+    vec : ndarray
+        (n, n_modes) displacement part of the eigenvectors.
+    """
     n = M.shape[0]
     # "no dissipation" and "K symmetric" up to rounding (projected matrices are not exact)
     scale_c = np.abs(C).max(initial=0.0)
@@ -174,10 +293,10 @@ SLOPE_TOL = 1e-6
 
 
 def canonical_degenerate_modes(lam, vec, M, G, x_map):
-    """Give every degenerate cluster of ``lam`` (sorted by |λ|) a basis and an order that
-    depend on the physics only, not on the CPU or the BLAS kernel.
+    """A basis and an order for every degenerate cluster that depend on the physics only.
 
-    The rule, applied to each cluster (|λ_i − λ_j| ≤ DEGENERATE_RTOL·|λ|):
+    Not on the CPU or the BLAS kernel. The rule, applied to each cluster of ``lam`` (sorted by
+    |λ|; |λ_i − λ_j| ≤ DEGENERATE_RTOL·|λ|):
 
     1. The cluster's modes are M-orthonormalised and rotated to diagonalise the Hermitian
        matrix i·VᴴGV, whose eigenvalues are 2·dω/dΩ, the first-order slopes of the
@@ -188,9 +307,29 @@ def canonical_degenerate_modes(lam, vec, M, G, x_map):
        energy of their x translations ``x_map @ v`` and ordered x (horizontal) first.
     3. Each vector's phase is fixed by its largest entry being real and positive.
 
-    ``vec`` holds displacement vectors in the coordinates of ``M`` and ``G``; ``x_map`` maps
-    them to the x translations of the shaft nodes. Eigenvalues keep their sorted order;
-    within a cluster they agree to DEGENERATE_RTOL, so the vectors are not re-associated.
+    Eigenvalues keep their sorted order; within a cluster they agree to DEGENERATE_RTOL, so
+    the vectors are not re-associated.
+
+    Parameters
+    ----------
+    lam : ndarray
+        Eigenvalues, sorted by |λ|.
+    vec : ndarray
+        Displacement vectors (columns) in the coordinates of ``M`` and ``G``.
+    M : ndarray
+        Mass matrix in those coordinates.
+    G : ndarray
+        Gyroscopic matrix in those coordinates.
+    x_map : ndarray
+        Maps the vectors to the x translations of the shaft nodes (see
+        :func:`x_translation_map`).
+
+    Returns
+    -------
+    lam : ndarray
+        ``lam`` unchanged.
+    vec : ndarray
+        The vectors, each cluster's replaced by its canonical basis (a copy when changed).
     """
     n = lam.size
     if n < 2:
@@ -236,7 +375,20 @@ def _canonical_cluster(V, M, G, x_map):
 
 
 def x_translation_map(rotor: Rotor, basis=None) -> np.ndarray:
-    """Rows of the free-DOF space (or of ``basis`` on it) that are x translations u_x."""
+    """Rows of the free-DOF space (or of ``basis`` on it) that are x translations u_x.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    basis : ndarray, optional
+        (n_free, m) reduced basis on the free DOFs; default None (the identity).
+
+    Returns
+    -------
+    ndarray
+        (n_ux, n_free) selection matrix, or the (n_ux, m) rows of ``basis``.
+    """
     free = rotor.assembled.free
     rows = np.flatnonzero(free % 4 == NODE_DOFS.index("u_x"))
     if basis is None:
@@ -245,7 +397,18 @@ def x_translation_map(rotor: Rotor, basis=None) -> np.ndarray:
 
 
 def rotor_rigid_body_filter(rotor: Rotor) -> tuple[int, float]:
-    """:func:`rigid_body_filter` of the rotor's free-DOF matrices, cached on the rotor."""
+    """:func:`rigid_body_filter` of the rotor's free-DOF matrices, cached on the rotor.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+
+    Returns
+    -------
+    (r, threshold) : tuple of (int, float)
+        As :func:`rigid_body_filter`.
+    """
     cache = rotor.__dict__.setdefault("_analysis_cache", {})
     if "rigid" not in cache:
         M, K, _, _ = rotor.assembled.reduced()
@@ -254,13 +417,26 @@ def rotor_rigid_body_filter(rotor: Rotor) -> tuple[int, float]:
 
 
 def rigid_body_filter(M, K) -> tuple[int, float]:
-    """(r, threshold): r rigid-body motions (the null space of K, counted from its own
-    eigenvalues: K's null space is exact to rounding, ~1e-16 of its largest eigenvalue,
-    while the softest real spring in a rotor model sits many decades above that), and the
-    |λ| below which a state-space eigenvalue belongs to them: 1 % of the lowest flexible
-    natural frequency at rest. Zero eigenvalues come out of a dense eigen-solution only to
-    about √ε·ω_max, so they must be cut with a threshold, and the threshold must stay far
-    below any flexible mode. threshold is 0 when r = 0 (nothing is dropped)."""
+    """Number of rigid-body motions and the |λ| below which an eigenvalue belongs to them.
+
+    r rigid-body motions are the null space of K, counted from its own eigenvalues: K's null
+    space is exact to rounding, ~1e-16 of its largest eigenvalue, while the softest real
+    spring in a rotor model sits many decades above that. The threshold is 1 % of the lowest
+    flexible natural frequency at rest: zero eigenvalues come out of a dense eigen-solution
+    only to about √ε·ω_max, so they must be cut with a threshold, and the threshold must stay
+    far below any flexible mode.
+
+    Parameters
+    ----------
+    M, K : ndarray
+        (n, n) mass and stiffness matrices, SI.
+
+    Returns
+    -------
+    (r, threshold) : tuple of (int, float)
+        r rigid-body motions and the threshold, rad/s; threshold is 0 when r = 0 (nothing is
+        dropped), inf when every motion is rigid.
+    """
     ks = 0.5 * (K + K.T)
     try:  # the common case, a supported rotor: K clearly positive definite
         pivots = np.diag(sla.cholesky(ks, check_finite=False)) ** 2
@@ -278,9 +454,26 @@ def rigid_body_filter(M, K) -> tuple[int, float]:
 
 
 def whirl_direction(shapes: np.ndarray, n_nodes: int, tol: float = 1e-6) -> list[str]:
-    """'forward', 'backward', 'mixed' or 'planar' for each column of ``shapes`` (full DOFs),
-    from the sense of the orbit at every node that moves: with x = Re(X e^{iωt}),
-    y = Re(Y e^{iωt}), the orbit turns in the sense of the spin (+z) when Im(X Ȳ) > 0."""
+    """Whirl direction of each mode shape, from the sense of the orbit at every node that moves.
+
+    With x = Re(X e^{iωt}), y = Re(Y e^{iωt}), the orbit turns in the sense of the spin (+z)
+    when Im(X Ȳ) > 0. Nodes moving less than 1e-4 of the most moving one (in |X|² + |Y|²)
+    are ignored.
+
+    Parameters
+    ----------
+    shapes : ndarray
+        (n_dofs, n_modes) complex mode shapes on the full DOFs.
+    n_nodes : int
+        Number of shaft nodes (the first 4·n_nodes DOFs).
+    tol : float, optional
+        Smallest normalised Im(X Ȳ)/(|X|² + |Y|²) counted as a sense; default 1e-6.
+
+    Returns
+    -------
+    list of str
+        'forward', 'backward', 'mixed' or 'planar' for each column of ``shapes``.
+    """
     x = shapes[0 : 4 * n_nodes : 4]
     y = shapes[1 : 4 * n_nodes : 4]
     amp = np.abs(x) ** 2 + np.abs(y) ** 2
@@ -295,7 +488,20 @@ def whirl_direction(shapes: np.ndarray, n_nodes: int, tol: float = 1e-6) -> list
 
 
 def expand(rotor: Rotor, reduced_vectors: np.ndarray) -> np.ndarray:
-    """Vectors on the free DOFs -> vectors on all DOFs (zeros at constraints)."""
+    """Vectors on the free DOFs -> vectors on all DOFs (zeros at constraints).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    reduced_vectors : ndarray
+        (n_free, ...) vectors on the free DOFs.
+
+    Returns
+    -------
+    ndarray
+        (n_dofs, ...) the same vectors on all DOFs, same dtype.
+    """
     asm = rotor.assembled
     full = np.zeros((asm.M.shape[0],) + reduced_vectors.shape[1:], dtype=reduced_vectors.dtype)
     full[asm.free] = reduced_vectors

@@ -16,8 +16,24 @@ KINDS = {"receptance": "m/N", "mobility": "m/(N·s)", "inertance": "m/(N·s²)"}
 
 @dataclass(frozen=True)
 class FRFResult:
-    """H(f) at ``frequencies_hz`` from a force (or moment) at ``input_dof`` to ``output_dof``,
-    as ``kind`` (receptance, mobility or inertance; ``units`` says which), at ``speed``."""
+    """A frequency response function between two DOFs, made by :func:`frf`.
+
+    Attributes
+    ----------
+    frequencies_hz : ndarray
+        (n_f,) frequencies, Hz.
+    values : ndarray
+        (n_f,) complex H(f) from a force (or moment) at ``input_dof`` to ``output_dof``.
+    kind : str
+        "receptance", "mobility" or "inertance".
+    units : str
+        Unit of ``values`` for translations: "m/N", "m/(N·s)" or "m/(N·s²)" (a rotation DOF
+        puts rad for m, a moment input N·m for N).
+    input_dof, output_dof : int
+        Global DOF indices of the excitation and the response.
+    speed : float
+        Shaft speed, rad/s.
+    """
 
     frequencies_hz: np.ndarray
     values: np.ndarray
@@ -29,17 +45,49 @@ class FRFResult:
 
     @property
     def magnitude(self) -> np.ndarray:
+        """|H(f)|, in :attr:`units`."""
         return np.abs(self.values)
 
     @property
     def phase(self) -> np.ndarray:
+        """Phase of H(f), rad, in (−π, π]."""
         return np.angle(self.values)
 
 
 def frf(rotor: Rotor, speed: float, freqs, input_dof, output_dof,
         kind: str = "receptance") -> FRFResult:
-    """FRF of ``rotor`` spinning at ``speed`` (rad/s) at frequencies ``freqs`` (Hz, ≥ 0).
-    DOFs are global indices or (node, "u_x" | "u_y" | "phi_x" | "phi_y")."""
+    """FRF of a rotor spinning at a given speed.
+
+    H(ω) = [K − ω²M + iω(C + ΩG)]⁻¹ on the free DOFs, times iω for mobility and −ω² for
+    inertance.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    speed : float
+        Shaft speed Ω, rad/s, 0 or in [1e-23, 1e7].
+    freqs : array_like
+        Frequencies, Hz: non-empty 1-D, each in [0, 1e7].
+    input_dof, output_dof : int or (int, str)
+        Global indices or (node, "u_x" | "u_y" | "phi_x" | "phi_y"); neither may be fixed by a
+        joint.
+    kind : {"receptance", "mobility", "inertance"}, optional
+        Default "receptance".
+
+    Returns
+    -------
+    FRFResult
+        H at every frequency.
+
+    Raises
+    ------
+    TypeError
+        If ``rotor`` is not a :class:`~rotorlab.rotor.model.Rotor`.
+    ValueError
+        If an argument is out of range, a DOF is constrained, or the dynamic stiffness is
+        singular at a frequency (an undamped resonance, or a rigid-body mode at 0 Hz).
+    """
     rotor = check_rotor(rotor)
     speed = check_speed(speed)
     v.choice("kind", kind, tuple(KINDS))

@@ -12,16 +12,27 @@ import numpy as np
 from .. import _validate as v
 from .._blas import single_threaded_blas
 from ..rotor.model import GRAVITY, Rotor
-from ..rotor.supports import BallBearingSupport, Belt, Housing, Joint, LinearBearing
+from ..rotor.supports import BallBearingSupport, Belt, Joint, LinearBearing
 from ._common import check_rotor
 
 
 @dataclass(frozen=True)
 class StaticResult:
-    """Static solution: ``displacements`` (n_nodes, 4) of (u_x, u_y, φ_x, φ_y) in m and rad;
-    ``reactions`` (n_supports, 2): force (N) each support exerts on the shaft in x and y
-    (positive y = upwards, so supports carrying weight show positive y); ``bearing_loads`` is
-    minus that, the load the shaft puts on each support."""
+    """Static solution, made by :func:`static_deflection`.
+
+    Attributes
+    ----------
+    rotor : Rotor
+        The rotor solved.
+    displacements : ndarray
+        (n_nodes, 4) of (u_x, u_y, φ_x, φ_y), m and rad.
+    reactions : ndarray
+        (n_supports, 2) force each support exerts on the shaft in x and y, N (positive y =
+        upwards, so supports carrying weight show positive y); :attr:`bearing_loads` is minus
+        that, the load the shaft puts on each support.
+    full_solution : ndarray
+        (n_dofs,) the solution on all DOFs (housings included, constrained ones 0), m and rad.
+    """
 
     rotor: Rotor
     displacements: np.ndarray
@@ -30,10 +41,12 @@ class StaticResult:
 
     @property
     def bearing_loads(self) -> np.ndarray:
+        """(n_supports, 2) load the shaft puts on each support, −reactions, N."""
         return -self.reactions
 
     @property
     def deflection_y(self) -> np.ndarray:
+        """(n_nodes,) vertical deflection u_y of every node, m."""
         return self.displacements[:, 1]
 
 
@@ -56,10 +69,35 @@ def _extra_loads(extra_loads, n: int) -> np.ndarray:
 
 @single_threaded_blas()
 def static_deflection(rotor: Rotor, extra_loads=None, *, gravity: bool = True) -> StaticResult:
-    """Solve K q = f for gravity acting in −y (if ``gravity``), the supports' constant forces
-    (a :class:`~rotorlab.rotor.Belt`'s pull) and ``extra_loads``, a vector over all DOFs in N
-    and N·m. Raises if the supports leave a rigid-body motion (K singular): a rotor must be
-    supported to carry a static load."""
+    """Static deflection of a rotor under gravity and nodal loads, with the support reactions.
+
+    Solves K q = f for gravity acting in −y (if ``gravity``), the supports' constant forces (a
+    :class:`~rotorlab.rotor.Belt`'s pull) and ``extra_loads``.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    extra_loads : array_like, optional
+        (n_dofs,) vector over all DOFs (housings included), N and N·m, each entry at most 1e12
+        in magnitude; default None.
+    gravity : bool, optional
+        Include the weight (default True).
+
+    Returns
+    -------
+    StaticResult
+        Displacements and support reactions.
+
+    Raises
+    ------
+    TypeError
+        If ``rotor`` is not a :class:`~rotorlab.rotor.model.Rotor` or ``gravity`` not a bool.
+    ValueError
+        If ``extra_loads`` has the wrong shape or entries out of range, the deflection is not
+        finite, or the supports leave a rigid-body motion (K singular): a rotor must be
+        supported to carry a static load.
+    """
     rotor = check_rotor(rotor)
     gravity = v.flag("gravity", gravity)
     asm = rotor.assembled
@@ -83,10 +121,10 @@ def static_deflection(rotor: Rotor, extra_loads=None, *, gravity: bool = True) -
         if isinstance(s, Joint):
             reactions[i] = residual[4 * s.node : 4 * s.node + 2]
         elif isinstance(s, LinearBearing | BallBearingSupport):
-            reactions[i] = -s.stiffness @ q[4 * s.node : 4 * s.node + 2]
-        elif isinstance(s, Housing):
-            rel = q[4 * s.node : 4 * s.node + 2] - q[asm.housing_dofs[i]]
-            reactions[i] = -s.bearing.stiffness @ rel
+            rel = q[4 * s.node : 4 * s.node + 2]
+            if i in asm.housing_dofs:  # the bearing's spring acts between shaft and housing
+                rel = rel - q[asm.housing_dofs[i]]
+            reactions[i] = -s.stiffness @ rel
         elif isinstance(s, Belt):
             n = np.array([np.cos(s.angle), np.sin(s.angle)])
             reactions[i] = -s.stiffness * n * (n @ q[4 * s.node : 4 * s.node + 2])
@@ -95,64 +133,77 @@ def static_deflection(rotor: Rotor, extra_loads=None, *, gravity: bool = True) -
 
 
 @single_threaded_blas()
-def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
-                            max_iter: int = 100, rtol: float = 1e-10) -> Rotor:
-    """The rotor with every :class:`BallBearingSupport` given its static operating load,
-    consistent with the rotor's static solution under gravity, the supports' constant forces
-    (a belt's pull) and ``extra_loads`` (a vector over the rotor's DOFs, N and N·m).
+def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, max_iter: int = 100,
+                            rtol: float = 1e-10) -> Rotor:
+    """The rotor with every :class:`BallBearingSupport` given its static operating load.
 
-    The static problem is solved with the bearings' nonlinear Hertz forces, clearance
-    included (Newton's method with the analytic contact Jacobians and a backtracking line
-    search), their tilt bushings and, under the bearings, the housings ``housings`` =
-    {node: (k_x, k_y)} in N/m or {node: (k_x, k_y, mass)} with the housing's mass in kg
-    (its weight on its springs). For a rotor on two bearings the loads are
-    statically determinate; a belt or more bearings make them depend on every stiffness,
-    and then a housing's few micrometres move a stiff belt's force by tens of newtons. The
-    returned supports carry their loads; their dynamic stiffness is the tangent one at that
-    load. A bearing that the solution leaves unloaded (its journal floating in the
-    clearance) gets load (0, 0) and no stiffness, with a warning naming it."""
+    The loads are consistent with the rotor's static solution under gravity, the supports'
+    constant forces (a belt's pull) and ``extra_loads``. The static problem is solved with the
+    bearings' nonlinear Hertz forces, clearance included (Newton's method with the analytic
+    contact Jacobians and a backtracking line search, from a secant-stiffness start), their
+    tilt bushings and, under the bearings, their housings (each support's ``housing``: its
+    springs and its weight). For a rotor on two bearings the loads are statically
+    determinate; a belt or more bearings make them depend on every stiffness, and then a
+    housing's few micrometres move a stiff belt's force by tens of newtons. The returned
+    supports carry their loads; their dynamic stiffness is the tangent one at that load.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor; returned unchanged if it has no :class:`BallBearingSupport`.
+    extra_loads : array_like, optional
+        (n_dofs,) vector over the rotor's DOFs (housings included), N and N·m, each entry at
+        most 1e12 in magnitude; default None.
+    max_iter : int, optional
+        Largest number of Newton steps, in [1, 10000]; default 100.
+    rtol : float, optional
+        Residual accepted, relative to max(|f|, 1 N), in [1e-15, 1e-2] (checked by
+        :func:`~rotorlab.bearing.load.solve_contact_statics`); default 1e-10.
+
+    Returns
+    -------
+    Rotor
+        A copy whose ball-bearing supports carry their ``load`` (N).
+
+    Raises
+    ------
+    TypeError
+        If ``rotor`` is not a :class:`~rotorlab.rotor.model.Rotor`.
+    ValueError
+        If an argument is out of range, a bearing's shaft translation is fixed by a joint, or
+        the static solution does not converge.
+
+    Warns
+    -----
+    UserWarning
+        For a bearing that the solution leaves unloaded (its journal floating in the
+        clearance): it gets load (0, 0) and no stiffness, and the warning names it.
+    """
     from ..bearing.load import solve_contact_statics
 
     rotor = check_rotor(rotor)
     max_iter = v.iterations("max_iter", max_iter)
-    if housings is not None and not isinstance(housings, dict):
-        raise TypeError(f"housings must be a dict {{node: (k_x, k_y[, mass])}}, got "
-                        f"{type(housings).__name__}")
     indices = [i for i, s in enumerate(rotor.supports) if isinstance(s, BallBearingSupport)]
     if not indices:
         return rotor
     supports = list(rotor.supports)
-    series, weights = {}, {}
-    for node, spec in dict(housings or {}).items():
-        if not isinstance(spec, list | tuple) or len(spec) not in (2, 3):
-            raise ValueError(f"housings[{node}]={spec!r}: give (k_x, k_y) in N/m, or "
-                             "(k_x, k_y, mass) with the housing's mass in kg")
-        series[node] = tuple(
-            v.in_range(f"housings[{node}][{j}]", v.positive(f"housings[{node}][{j}]", spec[j],
-                                                             "N/m"), 1.0, v.MAX_COEFFICIENT,
-                       "N/m") for j in (0, 1))
-        weights[node] = v.bounded(f"housings[{node}][2]", spec[2], v.MAX_MASS, "kg") \
-            if len(spec) == 3 else 0.0
-    # the linear part: each ball bearing's tilt bushing, on a housing spring where one is given
-    # (the housing's own weight sags its springs and so moves the load split too)
+    # the linear part: each ball bearing's tilt bushing, and its housing (springs and mass:
+    # the housing's own weight sags its springs and so moves the load split too)
     trial = list(supports)
     for i in indices:
         s = supports[i]
-        bush = LinearBearing(s.node, 0.0, 0.0, tilt_stiffness=s.tilt_stiffness, name=s.name)
-        trial[i] = Housing(bush, max(weights.get(s.node, 0.0), 1e-9), *series[s.node]) \
-            if s.node in series else bush
+        trial[i] = LinearBearing(s.node, 0.0, 0.0, tilt_stiffness=s.tilt_stiffness,
+                                 name=s.name, housing=s.housing)
     lin = dataclasses.replace(rotor, supports=tuple(trial))
     asm = lin.assembled
     position = {int(dof): k for k, dof in enumerate(asm.free)}
     K = asm.K[np.ix_(asm.free, asm.free)]
     f = asm.static_load[asm.free].copy()
+    extra = None
     if extra_loads is not None:
-        # the rotor's own DOFs (its ball bearings cannot be assembled before they have loads)
-        n_rotor = 4 * rotor.n_nodes + 2 * sum(isinstance(s, Housing) for s in rotor.supports)
-        extra = _extra_loads(extra_loads, n_rotor)
-        padded = np.zeros(asm.M.shape[0])
-        padded[:n_rotor] = extra
-        f += padded[asm.free]
+        # the trial rotor has the rotor's DOFs, housings included, in the same order
+        extra = _extra_loads(extra_loads, asm.M.shape[0])
+        f += extra[asm.free]
     links = []
     for i in indices:
         node = supports[i].node
@@ -163,8 +214,7 @@ def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
             else None
         links.append((i, shaft, ground))
 
-    start = _secant_start(rotor, supports, indices, links, series, weights, extra_loads, asm,
-                          position)
+    start = _secant_start(rotor, supports, indices, links, extra, asm, position)
     _, ball_forces = solve_contact_statics(
         K, f, [(supports[i].bearing, shaft, ground) for i, shaft, ground in links], start,
         max_iter=max_iter, rtol=rtol)
@@ -190,8 +240,7 @@ def linearise_ball_bearings(rotor: Rotor, extra_loads=None, *, housings=None,
 SECANT_STEPS = 3
 
 
-def _secant_start(rotor, supports, indices, links, series, weights, extra_loads, asm,
-                  position):
+def _secant_start(rotor, supports, indices, links, extra, asm, position):
     """A starting point for Newton: each ball bearing replaced by its secant stiffness
     |F|/|δ| along its load (δ from the ring's centre, clearance included), in series with
     its housing, the static problem solved and the loads fed back, a few times. Newton
@@ -206,12 +255,18 @@ def _secant_start(rotor, supports, indices, links, series, weights, extra_loads,
         for i in indices:
             s = supports[i]
             k = secant[i]
-            kx, ky = series.get(s.node, (math.inf, math.inf))
+            kx, ky = (math.inf, math.inf) if s.housing is None else (s.housing.kxx,
+                                                                     s.housing.kyy)
             trial[i] = LinearBearing(s.node, k * kx / (k + kx) if kx < math.inf else k,
                                      k * ky / (k + ky) if ky < math.inf else k,
                                      tilt_stiffness=s.tilt_stiffness, name=s.name)
-        q_trial = static_deflection(dataclasses.replace(rotor, supports=tuple(trial)),
-                                    extra_loads)
+        trial_rotor = dataclasses.replace(rotor, supports=tuple(trial))
+        # the trial rotor's DOFs among the full ones: the shaft's, then the housings of the
+        # supports other than the ball bearings (whose housings are in series in the trial)
+        to_full = np.arange(trial_rotor.assembled.M.shape[0])
+        for i, dofs in trial_rotor.assembled.housing_dofs.items():
+            to_full[dofs] = asm.housing_dofs[i]
+        q_trial = static_deflection(trial_rotor, None if extra is None else extra[to_full])
         for i in indices:
             load = q_trial.bearing_loads[i]
             magnitude = float(np.linalg.norm(load))
@@ -220,17 +275,17 @@ def _secant_start(rotor, supports, indices, links, series, weights, extra_loads,
             ld = load_distribution(supports[i].bearing, magnitude,
                                    load_angle=float(np.arctan2(load[1], load[0])))
             new = magnitude / ld.radial_displacement if ld.radial_displacement > 0 else 1e8
-            # relaxed (geometric mean) after a few plain steps: a stiff belt makes them swing
+            # relaxed (geometric mean) from the fifth step on, against the swing a stiff belt
+            # causes; with SECANT_STEPS = 3 every step is a plain one
             secant[i] = new if it < 4 else math.sqrt(secant[i] * new)
     q = np.zeros(len(asm.free))
-    full = q_trial.full_solution
-    for dof, k in position.items():
-        if dof < full.size:
-            q[k] = full[dof]
+    for trial_dof, value in enumerate(q_trial.full_solution):
+        k = position.get(int(to_full[trial_dof]))
+        if k is not None:
+            q[k] = value
     for i, _, ground in links:
         if ground is not None:  # the housing carries the bearing's load on its springs
-            kx, ky = series[supports[i].node]
+            housing = supports[i].housing
             load = q_trial.bearing_loads[i]
-            weight = weights.get(supports[i].node, 0.0) * GRAVITY
-            q[ground] = [load[0] / kx, (load[1] - weight) / ky]
+            q[ground] = [load[0] / housing.kxx, (load[1] - housing.mass * GRAVITY) / housing.kyy]
     return q

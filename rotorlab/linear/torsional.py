@@ -14,9 +14,21 @@ from ..rotor.torsion import TorsionalModel
 
 @dataclass(frozen=True)
 class TorsionalModes:
-    """Torsional modes: ``frequencies_hz`` (rigid-body rotation excluded and counted in
-    ``rigid_body_modes``), ``shapes`` (n_nodes, n_modes) twist angles normalised to a largest
-    value of 1. Every mode here is torsional: ``kind`` says so for tables that mix them."""
+    """Torsional modes, made by :func:`torsional_modes`.
+
+    Every mode here is torsional: ``kind`` says so for tables that mix them.
+
+    Attributes
+    ----------
+    frequencies_hz : ndarray
+        (n_modes,) natural frequencies, Hz, ascending (rigid-body rotation excluded).
+    shapes : ndarray
+        (n_nodes, n_modes) twist angles, normalised to a largest value of 1 (dimensionless).
+    rigid_body_modes : int
+        Rigid-body rotations excluded (1 for a shaft free to turn).
+    kind : str
+        "torsional".
+    """
 
     frequencies_hz: np.ndarray
     shapes: np.ndarray
@@ -25,7 +37,27 @@ class TorsionalModes:
 
 
 def torsional_modes(model: TorsionalModel, n_modes: int | None = None) -> TorsionalModes:
-    """Undamped torsional modes of ``model`` (a free shaft has one rigid-body rotation)."""
+    """Undamped torsional modes of a torsional model (a free shaft has one rigid-body rotation).
+
+    Parameters
+    ----------
+    model : TorsionalModel
+        The model.
+    n_modes : int, optional
+        Number of flexible modes, ≥ 1; default None (all).
+
+    Returns
+    -------
+    TorsionalModes
+        Frequencies (Hz) and twist shapes.
+
+    Raises
+    ------
+    TypeError
+        If ``model`` is not a :class:`~rotorlab.rotor.torsion.TorsionalModel`.
+    ValueError
+        If ``n_modes`` is out of range.
+    """
     if not isinstance(model, TorsionalModel):
         raise TypeError("model must be a TorsionalModel")
     if n_modes is not None:

@@ -9,18 +9,27 @@ import numpy as np
 from .. import _validate as v
 from ..rotor.components import Unbalance
 from ..rotor.model import Rotor
-from ..rotor.supports import Housing, LinearBearing
+from ..rotor.supports import BallBearingSupport, LinearBearing
 from ._common import check_free_dofs, check_rotor, check_speeds, expand, solve_dynamic
 
 
 @dataclass(frozen=True)
 class UnbalanceResponse:
-    """Steady response to rotating unbalance at ``speeds`` (rad/s).
+    """Steady response to rotating unbalance, made by :func:`unbalance_response`.
 
-    ``response`` (n_speeds, n_nodes, 2) holds the complex amplitudes X, Y of u_x, u_y at
-    every shaft node: u_x(t) = Re(X e^{iΩt}). Amplitudes are 0-peak (m), phases in rad (lag
-    is negative). ``bearing_forces`` (n_speeds, n_supports, 2) are the complex dynamic forces
-    each linear bearing (or housing bearing) transmits, N; NaN rows for other supports.
+    Attributes
+    ----------
+    speeds : ndarray
+        (n_speeds,) shaft speeds Ω, rad/s.
+    response : ndarray
+        (n_speeds, n_nodes, 2) complex amplitudes X, Y of u_x, u_y at every shaft node, m
+        (0-peak): u_x(t) = Re(X e^{iΩt}). Phases in rad (lag is negative).
+    bearing_forces : ndarray
+        (n_speeds, n_supports, 2) complex dynamic forces each bearing transmits from the shaft
+        to the ground or to its housing (a ball bearing at its linearised stiffness), N; NaN
+        rows for the supports that are no bearings (joints, belts).
+    unbalance : tuple of Unbalance
+        The unbalances applied.
     """
 
     speeds: np.ndarray
@@ -29,7 +38,20 @@ class UnbalanceResponse:
     unbalance: tuple[Unbalance, ...]
 
     def amplitude(self, node: int, direction: str = "x") -> np.ndarray:
-        """0-peak amplitude (m) of u_x or u_y at ``node``."""
+        """0-peak amplitude of u_x or u_y at a node.
+
+        Parameters
+        ----------
+        node : int
+            Shaft node, in [0, n_nodes − 1].
+        direction : {"x", "y"}, optional
+            Default "x".
+
+        Returns
+        -------
+        ndarray
+            (n_speeds,) amplitude, m.
+        """
         return np.abs(self.response[:, self._node(node), self._direction(direction)])
 
     def _node(self, node) -> int:
@@ -40,13 +62,40 @@ class UnbalanceResponse:
         return "xy".index(v.choice("direction", direction, ("x", "y")))
 
     def phase(self, node: int, direction: str = "x") -> np.ndarray:
-        """Phase (rad) of u_x or u_y at ``node`` relative to the unbalance reference."""
+        """Phase of u_x or u_y at a node relative to the unbalance reference.
+
+        Parameters
+        ----------
+        node : int
+            Shaft node, in [0, n_nodes − 1].
+        direction : {"x", "y"}, optional
+            Default "x".
+
+        Returns
+        -------
+        ndarray
+            (n_speeds,) phase, rad, in (−π, π] (lag is negative).
+        """
         return np.angle(self.response[:, self._node(node), self._direction(direction)])
 
     def orbit_axes(self, node: int):
-        """Semi-major and semi-minor axes (m, 0-peak) of the orbit of ``node`` and its sense:
-        +1 forward, −1 backward (from the forward and backward circular components
-        r± = |X ± iY|/2)."""
+        """Semi-axes and sense of the orbit of a node at every speed.
+
+        From the forward and backward circular components r± = |X ± iY|/2: semi-major axis
+        r₊ + r₋, semi-minor |r₊ − r₋|.
+
+        Parameters
+        ----------
+        node : int
+            Shaft node, in [0, n_nodes − 1].
+
+        Returns
+        -------
+        semi_major, semi_minor : ndarray
+            (n_speeds,) semi-axes, m (0-peak).
+        sense : ndarray
+            (n_speeds,) +1 forward, −1 backward (0 for a straight line).
+        """
         node = self._node(node)
         x, y = self.response[:, node, 0], self.response[:, node, 1]
         r_f, r_b = np.abs(x + 1j * y) / 2.0, np.abs(x - 1j * y) / 2.0
@@ -54,9 +103,35 @@ class UnbalanceResponse:
 
 
 def unbalance_response(rotor: Rotor, speeds, unbalance) -> UnbalanceResponse:
-    """Response of ``rotor`` to ``unbalance`` — a list of :class:`Unbalance` or of tuples
-    (node, mass × radius in kg·m, phase in rad) — at each of ``speeds`` (rad/s), solving
-    [K − Ω²M + iΩ(C + ΩG)] q = F with the rotating force F = m e Ω² e^{iφ} (1, −i)."""
+    """Steady response of a rotor to rotating unbalance at each of several speeds.
+
+    Solves [K − Ω²M + iΩ(C + ΩG)] q = F with the rotating force F = m e Ω² e^{iφ} (1, −i).
+    At Ω = 0 the unbalance exerts no force: the response is 0.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    speeds : array_like
+        Shaft speeds Ω, rad/s: non-empty 1-D, in [0, 1e7], strictly increasing.
+    unbalance : Unbalance, tuple or list
+        One :class:`~rotorlab.rotor.components.Unbalance`, one tuple (node, mass × radius in
+        kg·m, phase in rad), or a non-empty list of either; nodes in [0, n_nodes − 1].
+
+    Returns
+    -------
+    UnbalanceResponse
+        Amplitudes at every node and bearing forces at every speed.
+
+    Raises
+    ------
+    TypeError
+        If ``rotor`` is not a :class:`~rotorlab.rotor.model.Rotor` or ``unbalance`` not of
+        those forms.
+    ValueError
+        If an argument is out of range, ``unbalance`` is empty, the joints fix every DOF, or
+        the dynamic stiffness is singular at a speed (an undamped critical speed).
+    """
     rotor = check_rotor(rotor)
     speeds = check_speeds(speeds)
     items = _coerce_unbalance(unbalance)
@@ -103,12 +178,12 @@ def _coerce_unbalance(unbalance) -> tuple[Unbalance, ...]:
 
 
 def _bearing_force(support, index, q, w, asm):
-    """Complex force transmitted by a linear bearing (shaft to ground or housing), N."""
+    """Complex force transmitted by a bearing (shaft to ground or to its housing), N."""
+    if isinstance(support, BallBearingSupport):
+        support = support.as_linear()
     if isinstance(support, LinearBearing):
         rel = q[4 * support.node : 4 * support.node + 2]
+        if index in asm.housing_dofs:
+            rel = rel - q[asm.housing_dofs[index]]
         return (support.stiffness + 1j * w * support.damping) @ rel
-    if isinstance(support, Housing):
-        b = support.bearing
-        rel = q[4 * b.node : 4 * b.node + 2] - q[asm.housing_dofs[index]]
-        return (b.stiffness + 1j * w * b.damping) @ rel
     return np.full(2, np.nan, dtype=complex)

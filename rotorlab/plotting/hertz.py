@@ -36,11 +36,27 @@ def _trace_data(inner: PointContact, outer: PointContact, load: float) -> list[d
 
 
 def hertz_figure(inner: PointContact, outer: PointContact, load: float, *, fig=None):
-    """Three panels for the inner and outer contact of one ball under ``load`` (N): the
-    contact ellipses to scale (µm), the Hertz pressure along the major axis (GPa) and the
-    load–deflection curves W(δ) of each contact and of the ball between both races.
+    """Three panels for the inner and outer contact of one ball under a load.
 
-    With ``fig`` (a figure this function made before) the traces are updated in place."""
+    The contact ellipses to scale (µm), the Hertz pressure along the major axis (GPa) and the
+    load–deflection curves W(δ) of each contact and of the ball between both races (up to
+    twice ``load``, at least 100 N).
+
+    Parameters
+    ----------
+    inner, outer : PointContact
+        The inner- and outer-race contacts of one ball (scalar geometry), e.g. from
+        :func:`rotorlab.hertz_contact`.
+    load : float
+        Ball load W, N, in [0, 1e12] (see :meth:`~rotorlab.bearing.PointContact.under_load`).
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure (``fig`` itself when given and compatible).
+    """
     data = _trace_data(inner, outer, load)
     if fig is not None and len(fig.data) == len(data):
         update_traces_in_place(fig, data)
@@ -81,8 +97,25 @@ def hertz_figure(inner: PointContact, outer: PointContact, load: float, *, fig=N
 
 
 def approximation_error_figure(curvature_ratio, exact, approximate, *, fig=None):
-    """Relative error (%) of the Brewe–Hamrock fits against the exact solution over a range
-    of curvature ratios. ``exact`` and ``approximate`` are (k, ℱ, ℰ) tuples of arrays."""
+    """Relative error (%) of the Brewe–Hamrock fits against the exact solution.
+
+    Over a range of curvature ratios.
+
+    Parameters
+    ----------
+    curvature_ratio : array_like
+        (n,) curvature ratios R_y/R_x, dimensionless (the x axis, logarithmic).
+    exact, approximate : tuple of array_like
+        (k, ℱ, ℰ) tuples of (n,) arrays: the exact and the curve-fit solutions, e.g. from
+        :func:`rotorlab.ellipticity_exact` and :func:`rotorlab.ellipticity_brewe_hamrock`.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+    """
     names = ("k (ellipticity)", "ℱ (first kind)", "ℰ (second kind)")
     data = [dict(x=curvature_ratio, y=100.0 * (np.asarray(a) / np.asarray(e) - 1.0))
             for e, a in zip(exact, approximate, strict=True)]

@@ -33,14 +33,39 @@ def _critical_list(rotor: JeffcottRotor):
 
 
 def critical_speed_markers(fig) -> list:
-    """The critical-speed labels a response figure shows (one per drawn marker)."""
+    """The critical-speed labels a response figure shows (one per drawn marker).
+
+    Parameters
+    ----------
+    fig : plotly.graph_objects.Figure
+        A figure of :func:`jeffcott_response_figure`.
+
+    Returns
+    -------
+    list
+        Its layout annotations named "critical".
+    """
     return [a for a in fig.layout.annotations if a.name == "critical"]
 
 
 def phase_lags_deg(rotor: JeffcottRotor, speeds):
-    """Phase lags (°, 0 … 180) of x and of y behind their own component of the unbalance
-    force (m e Ω² along x, −i m e Ω² along y) at ``speeds`` (rad/s): 90° at each critical
-    speed, 180° (not −180°) above it when undamped."""
+    """Phase lags of x and of y behind their own component of the unbalance force.
+
+    The components are m e Ω² along x and −i m e Ω² along y: 90° at each critical speed, 180°
+    (not −180°) above it when undamped.
+
+    Parameters
+    ----------
+    rotor : JeffcottRotor
+        The rotor.
+    speeds : float or array_like
+        Shaft speeds Ω, rad/s, in [0, 1e7].
+
+    Returns
+    -------
+    (lag_x, lag_y) : tuple of ndarray
+        Phase lags, degrees, in [0, 180].
+    """
     x, y = rotor.response(speeds)
     return (np.degrees(np.mod(-np.angle(x), 2.0 * np.pi)),
             np.degrees(np.mod(-np.angle(1j * y), 2.0 * np.pi)))
@@ -96,16 +121,40 @@ def _response_layout(rotor, speeds, log, amplitude_unit, orbit_speed):
 def jeffcott_response_figure(rotor: JeffcottRotor, speeds, *, log: bool = False,
                              amplitude_unit: str = "µm", orbit_speed: float | None = None,
                              fig=None):
-    """Unbalance response of ``rotor`` over ``speeds`` (rad/s, shown in rpm), three stacked
-    panels sharing the speed axis: the 0-peak amplitudes |X|, |Y| of the disc centre (µm, or
-    in units of the eccentricity e with ``amplitude_unit="e"``) with the high-speed limit
-    |X| → e; the phase lag of x and y behind the unbalance force (°); the dynamic force the
-    supports transmit to ground (N). Dashed lines mark the undamped critical speeds (one
-    when the supports are isotropic, two when not), a solid line ``orbit_speed`` (rad/s).
-    ``log`` puts the amplitude and force axes on a log scale.
+    """Unbalance response of a Jeffcott rotor over a speed range: three stacked panels.
 
-    With ``fig`` (a figure this function made before) the traces and markers are updated in
-    place."""
+    The panels share the speed axis (shown in rpm): the 0-peak amplitudes |X|, |Y| of the disc
+    centre (µm, or in units of the eccentricity e with ``amplitude_unit="e"``) with the
+    high-speed limit |X| → e; the phase lag of x and y behind the unbalance force (°); the
+    dynamic force the supports transmit to ground (N). Dashed lines mark the undamped critical
+    speeds (one when the supports are isotropic, two when not), a solid line ``orbit_speed``.
+
+    Parameters
+    ----------
+    rotor : JeffcottRotor
+        The rotor.
+    speeds : array_like
+        Shaft speeds, rad/s, in [0, 1e7], at least 2 values.
+    log : bool, optional
+        Put the amplitude and force axes on a log scale (default False).
+    amplitude_unit : {"µm", "e"}, optional
+        Amplitudes in µm (default) or in units of the eccentricity e (which must be > 0).
+    orbit_speed : float, optional
+        Speed marked with a solid line, rad/s (drawn when within ``speeds``); default None.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces and markers are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    ValueError
+        If ``amplitude_unit`` is unknown, ``speeds`` holds fewer than 2 values, amplitudes in
+        units of e are asked for with e = 0, or a speed is out of range.
+    """
     if amplitude_unit not in _UNITS:
         raise ValueError(f"amplitude_unit={amplitude_unit!r}: it must be one of {_UNITS}")
     if np.size(speeds) < 2:
@@ -164,8 +213,22 @@ _WHIRL_TEXT = {1: "forward whirl (counter-clockwise, with the spin)",
 
 
 def whirl_text(rotor: JeffcottRotor, speed: float) -> str:
-    """'forward whirl …' / 'backward whirl …' at ``speed`` (rad/s); the shaft spins
-    counter-clockwise (from +x towards +y)."""
+    """Text naming the whirl direction of a Jeffcott rotor at one speed.
+
+    The shaft spins counter-clockwise (from +x towards +y).
+
+    Parameters
+    ----------
+    rotor : JeffcottRotor
+        The rotor.
+    speed : float
+        Shaft speed, rad/s, in [0, 1e7].
+
+    Returns
+    -------
+    str
+        'forward whirl …', 'backward whirl …' or 'no whirl …'.
+    """
     return _WHIRL_TEXT[int(rotor.whirl(float(speed)))]
 
 
@@ -201,12 +264,28 @@ def _orbit_layout(rotor: JeffcottRotor, speed: float):
 
 
 def orbit_figure(rotor: JeffcottRotor, speed: float, *, phase: float = 0.0, fig=None):
-    """The orbit of the disc centre C over one revolution at ``speed`` (rad/s), in µm with
-    equal axes, with markers for C and the mass centre G (a distance e from C, along the
-    unbalance) at the shaft angle ``phase`` = Ωt (rad), an arrow in the direction of whirl
-    and the whirl direction in the title. Animate with :func:`orbit_marker`.
+    """The orbit of the disc centre C over one revolution, in µm with equal axes.
 
-    With ``fig`` (a figure this function made before) the traces are updated in place."""
+    With markers for C and the mass centre G (a distance e from C, along the unbalance) at
+    the shaft angle ``phase`` = Ωt, an arrow in the direction of whirl and the whirl direction
+    in the title. Animate with :func:`orbit_marker`.
+
+    Parameters
+    ----------
+    rotor : JeffcottRotor
+        The rotor.
+    speed : float
+        Shaft speed Ω, rad/s, 0 or in [1e-23, 1e7].
+    phase : float, optional
+        Shaft angle Ωt of the markers, rad; default 0.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+    """
     orbit, reach, arrows, title = _orbit_layout(rotor, speed)
     data = [orbit, dict(x=[0.0], y=[0.0]), *_marker_data(rotor, speed, phase)]
     rng = [-reach, reach]
@@ -241,8 +320,21 @@ def orbit_figure(rotor: JeffcottRotor, speed: float, *, phase: float = 0.0, fig=
 
 
 def orbit_marker(rotor: JeffcottRotor, speed: float, phase: float, fig) -> None:
-    """Move the markers of an :func:`orbit_figure` to the shaft angle ``phase`` = Ωt (rad);
-    only the three marker traces change (what an animation frame sends)."""
+    """Move the markers of an :func:`orbit_figure` to another shaft angle.
+
+    Only the three marker traces change (what an animation frame sends).
+
+    Parameters
+    ----------
+    rotor : JeffcottRotor
+        The rotor of the figure.
+    speed : float
+        Shaft speed Ω, rad/s, in [0, 1e7].
+    phase : float
+        Shaft angle Ωt, rad.
+    fig : plotly.graph_objects.Figure
+        The figure of :func:`orbit_figure`, updated in place.
+    """
     _update_tail(fig, _marker_data(rotor, speed, phase))
 
 

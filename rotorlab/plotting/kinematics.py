@@ -86,9 +86,27 @@ def bearing_schematic(
     defect_angle: float = -0.5 * math.pi,
     fig=None,
 ):
-    """Rings, cage and balls of ``bearing`` at the positions ``state`` (to scale, mm), with
-    a red mark on the defect ("outer", "inner", "ball" or "none") placed at ``defect_angle``
-    (rad) on its part. With ``fig`` from an earlier call, traces are updated in place."""
+    """Rings, cage and balls of a bearing at given positions, to scale (mm), with a defect mark.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing (its boundary dimensions, when given, draw the rings).
+    state : KinematicState
+        Positions of the parts (:func:`rotorlab.bearing.kinematics.kinematic_state`).
+    defect : str, optional
+        Which part carries the red defect mark: "outer" (default), "inner", "ball" (ball 0)
+        or "none".
+    defect_angle : float, optional
+        Where the mark sits on its part, rad; default −π/2.
+    fig : plotly.graph_objects.Figure, optional
+        A figure from an earlier call: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+    """
     data = _schematic_data(bearing, state, defect, defect_angle)
     if fig is not None and len(fig.data) == len(data):
         update_traces_in_place(fig, data)
@@ -133,8 +151,25 @@ def _stems(freqs, height):
 
 
 def defect_lines_figure(freqs: BearingFrequencies, lines: DefectLines, *, fig=None):
-    """Where a defect's lines fall (Hz): harmonics as tall stems, sidebands as short ones,
-    the kinematic fundamentals FTF, BPFO, BPFI and 2×BSF as labelled reference marks."""
+    """Where a defect's lines fall in frequency (Hz).
+
+    Harmonics as tall stems, sidebands as short ones, the kinematic fundamentals FTF, BPFO,
+    BPFI and 2×BSF as labelled reference marks. The frequency axis steps in 1–2–5 decades.
+
+    Parameters
+    ----------
+    freqs : BearingFrequencies
+        Frequencies of one operating speed.
+    lines : DefectLines
+        The defect's lines (:func:`rotorlab.bearing.kinematics.defect_lines`).
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+    """
     carrier = lines.sideband == 0
     refs = [("FTF", float(freqs.ftf)), ("BPFO", float(freqs.bpfo)), ("BPFI", float(freqs.bpfi)),
             ("2×BSF", float(freqs.bsf2))]

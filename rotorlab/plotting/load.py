@@ -34,12 +34,6 @@ def _deg(angle):
     return np.degrees(angle)
 
 
-def load_zone_half_angle(ld: LoadDistribution) -> float:
-    """Half-width of the load zone (rad), axial displacement included (see
-    :attr:`rotorlab.bearing.load.LoadDistribution.load_zone_half_angle`)."""
-    return float(ld.load_zone_half_angle)
-
-
 # --- ball loads and ring displacement ---------------------------------------------------------
 
 def _load_data(ld: LoadDistribution):
@@ -50,7 +44,7 @@ def _load_data(ld: LoadDistribution):
     psi = np.mod(_deg(ld.ball_angles), 360.0)
     dx, dy = (float(c) for c in ld.displacement[:2])
     direction = math.atan2(dy, dx) if (dx or dy) else float(np.arctan2(ld.load[1], ld.load[0]))
-    half = load_zone_half_angle(ld)
+    half = ld.load_zone_half_angle
     zone_r = r_max if half > 0 else 0.0
     load_angle = math.atan2(ld.load[1], ld.load[0])
     fr = float(np.hypot(ld.load[0], ld.load[1]))
@@ -88,15 +82,27 @@ def _load_data(ld: LoadDistribution):
 
 
 def load_distribution_figure(ld: LoadDistribution, *, fig=None):
-    """Two panels for one equilibrium ``ld``: (left) a polar chart of the ball loads Q<sub>j</sub>
-    (N) as bars at the ball angles ψ<sub>j</sub> (from +x towards +y), every ball marked on the
-    rim (orange when loaded, grey when not), the load zone ±ψ<sub>l</sub> about the ring
-    displacement shaded and the applied radial load direction as an arrow; (right) the
-    inner-ring centre displacement (δ<sub>x</sub>, δ<sub>y</sub>) in µm inside the radial
-    clearance circle of radius P<sub>d</sub>/2 (none under preload), with the load direction
-    dotted.
+    """Two panels for one equilibrium: the ball loads and the inner-ring centre.
 
-    With ``fig`` (a figure this function made before) the figure is updated in place."""
+    (left) a polar chart of the ball loads Q<sub>j</sub> (N) as bars at the ball angles
+    ψ<sub>j</sub> (from +x towards +y), every ball marked on the rim (orange when loaded, grey
+    when not), the load zone ±ψ<sub>l</sub> about the ring displacement shaded and the applied
+    radial load direction as an arrow; (right) the inner-ring centre displacement
+    (δ<sub>x</sub>, δ<sub>y</sub>) in µm inside the radial clearance circle of radius
+    P<sub>d</sub>/2 (none under preload), with the load direction dotted.
+
+    Parameters
+    ----------
+    ld : LoadDistribution
+        The equilibrium (:func:`rotorlab.load_distribution`).
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: it is updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+    """
     data, layout = _load_data(ld)
     if fig is not None and len(fig.data) == len(data):
         update_traces_in_place(fig, data)
@@ -183,13 +189,27 @@ def _stiffness_data(bs: BearingStiffness, current: LoadDistribution | None):
 
 def stiffness_figure(bs: BearingStiffness, current: LoadDistribution | None = None, *,
                      fig=None):
-    """The tangent stiffness k<sub>xx</sub>, k<sub>yy</sub> (and the coupling k<sub>xy</sub>)
-    of the bearing in N/µm against the cage angle over one ball pitch 360°/Z, from
-    ``bs.radial_vs_angle``; with ``current`` (the equilibrium at the present cage angle) a
-    marker at its cage angle (taken modulo the pitch). The variation repeats at every ball
-    pass: it is the parametric excitation of the shaft.
+    """The tangent stiffness of a bearing against the cage angle over one ball pitch.
 
-    With ``fig`` (a figure this function made before) the figure is updated in place."""
+    k<sub>xx</sub>, k<sub>yy</sub> (and the coupling k<sub>xy</sub>) in N/µm over one ball
+    pitch 360°/Z, from ``bs.radial_vs_angle``. The variation repeats at every ball pass: it
+    is the parametric excitation of the shaft.
+
+    Parameters
+    ----------
+    bs : BearingStiffness
+        The stiffness and its variation (:func:`rotorlab.bearing_stiffness`).
+    current : LoadDistribution, optional
+        The equilibrium at the present cage angle: a marker at its cage angle (taken modulo
+        the pitch). Default None.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: it is updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+    """
     data, layout = _stiffness_data(bs, current)
     if fig is not None and len(fig.data) == len(data):
         update_traces_in_place(fig, data)
@@ -258,16 +278,37 @@ def _compliance_data(clearances, peak_to_peak, n_loaded, current):
 
 def varying_compliance_figure(clearances, peak_to_peak, *, labels=None, n_loaded=None,
                               current=None, fig=None):
-    """Peak-to-peak (µm) of the inner ring's quasi-static motion along the load over one ball
-    pitch, against the diametral clearance P<sub>d</sub> (µm, negative = preload).
+    """Peak-to-peak of the inner ring's motion along the load against the clearance.
 
-    clearances : (n,) m. peak_to_peak : (n,) or (n_curves, n) m, e.g. one row per ball count.
-    labels : a name per curve. n_loaded : optional (n, 2) fewest and most balls loaded over a
-    pitch, for the first curve: dotted lines mark where it steps, and each band is labelled
-    with its count. current : optional (clearance, peak_to_peak) in m for a marker.
+    The quasi-static motion over one ball pitch (µm), against the diametral clearance
+    P<sub>d</sub> (µm, negative = preload). The figure has n_curves + 3 traces.
 
-    The figure has n_curves + 3 traces; with ``fig`` (a figure this function made before,
-    with as many curves) it is updated in place."""
+    Parameters
+    ----------
+    clearances : array_like
+        (n,) diametral clearances, m.
+    peak_to_peak : array_like
+        (n,) or (n_curves, n) peak-to-peak, m, e.g. one row per ball count.
+    labels : sequence of str, optional
+        A name per curve (as many as curves); default "peak-to-peak" or "curve i".
+    n_loaded : array_like, optional
+        (n, 2) fewest and most balls loaded over a pitch, for the first curve: dotted lines
+        mark where it steps, and each band is labelled with its count.
+    current : (float, float), optional
+        (clearance, peak_to_peak), m, for a marker.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before, with as many curves: it is updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    ValueError
+        If ``labels`` does not give one name per curve.
+    """
     data, layout = _compliance_data(clearances, peak_to_peak, n_loaded, current)
     n_curves = len(data) - 3
     if labels is None:

@@ -2,7 +2,7 @@
 each support model beside the measured ones and the thesis's own predictions, with their
 errors) and a mark for the torsional mode on a Campbell diagram.
 
-Modes follow :data:`rotorlab.examples.THESIS_MODES` (1st bending H, 1st bending V,
+Modes follow :data:`rotorlab.rig.THESIS_MODES` (1st bending H, 1st bending V,
 torsion, 2nd bending H, 2nd bending V); frequencies in Hz, errors in % of the measured value.
 """
 
@@ -15,7 +15,7 @@ import numpy as np
 import plotly.graph_objects as go
 from plotly.subplots import make_subplots
 
-from ..examples import THESIS_FREQUENCIES, THESIS_MODES
+from ..rig import THESIS_FREQUENCIES, THESIS_MODES
 from .theme import COLORS, apply_theme
 
 #: one colour per support model, the same in the table and the bars
@@ -42,7 +42,20 @@ def _frequencies(name: str, values, n: int) -> np.ndarray:
 
 
 def errors_percent(frequencies_hz, measured_hz) -> np.ndarray:
-    """100 (f − f<sub>measured</sub>)/f<sub>measured</sub>, element by element (%)."""
+    """100 (f − f<sub>measured</sub>)/f<sub>measured</sub>, element by element (%).
+
+    Parameters
+    ----------
+    frequencies_hz : array_like
+        Model frequencies, Hz.
+    measured_hz : array_like
+        Measured frequencies, Hz (broadcast against ``frequencies_hz``).
+
+    Returns
+    -------
+    ndarray
+        Errors, % of the measured value.
+    """
     f = np.asarray(frequencies_hz, dtype=float)
     m = np.asarray(measured_hz, dtype=float)
     return 100.0 * (f / m - 1.0)
@@ -97,18 +110,42 @@ def support_models_figure(models: Mapping[str, object], *, measured=None, thesis
                           modes=None, selected: str | None = None, fig=None) -> go.Figure:
     """The support-model table of the thesis rig.
 
-    ``models``: {support model name: five natural frequencies (Hz)} computed by rotorlab,
-    in the order of ``modes`` (default :data:`~rotorlab.examples.THESIS_MODES`).
-    ``measured`` (Hz, default the measured column of thesis Table 6.1) is the reference of
-    every error. ``thesis``: {support model name: the thesis's own predictions (Hz)}
-    (default: Tables 4.9, 4.10 and 6.1 from :data:`~rotorlab.examples.THESIS_FREQUENCIES`;
-    ``{}`` for none). ``selected`` highlights one model's rows.
-
     Top: a table, one row per model (rotorlab's and, where given, the thesis's), each cell
     "f (error %)". Below: the error in % of the measured frequency per mode as grouped bars,
     rotorlab solid and the thesis hatched, in the model's colour, with frequency and
-    measurement in the hover. 1 + 2·len(models) traces; with ``fig`` (a figure this function
-    made before for as many models) they are updated in place."""
+    measurement in the hover. 1 + 2·len(models) traces.
+
+    Parameters
+    ----------
+    models : Mapping[str, array_like]
+        {support model name: natural frequencies (Hz)} computed by rotorlab, one per mode in
+        the order of ``modes``; non-empty.
+    measured : array_like, optional
+        Hz, one per mode, each finite and > 0: the reference of every error; default the
+        measured column of thesis Table 6.1.
+    thesis : Mapping[str, array_like], optional
+        {support model name: the thesis's own predictions (Hz)}; default Tables 4.9, 4.10 and
+        6.1 from :data:`~rotorlab.rig.THESIS_FREQUENCIES`; ``{}`` for none. Only the models in
+        ``models`` are shown.
+    modes : sequence of str, optional
+        Mode names; default :data:`~rotorlab.rig.THESIS_MODES`.
+    selected : str, optional
+        Highlights one model's rows.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before for as many models: it is updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    TypeError
+        If ``models`` is not a non-empty mapping or ``thesis`` not a mapping.
+    ValueError
+        If a set of frequencies does not have one finite value > 0 per mode.
+    """
     if not isinstance(models, Mapping) or not models:
         raise TypeError("models must be a non-empty mapping {support model: frequencies in Hz}")
     modes = tuple(THESIS_MODES if modes is None else modes)
@@ -164,11 +201,32 @@ def support_models_figure(models: Mapping[str, object], *, measured=None, thesis
 
 
 def mark_torsion(fig, torsion_hz: float, text: str = "torsion") -> go.Figure:
-    """Draw the torsional natural frequency (Hz) on a Campbell diagram as a horizontal
-    dotted line with a label. The torsional model is separate from the lateral one and does
-    not depend on the speed. Replaces the mark drawn before (layout shape named
+    """Draw the torsional natural frequency on a Campbell diagram.
+
+    A horizontal dotted line with a label. The torsional model is separate from the lateral one
+    and does not depend on the speed. Replaces the mark drawn before (layout shape named
     "torsion"); call it after :func:`~rotorlab.plotting.campbell_figure` (which resets the
-    annotations)."""
+    annotations).
+
+    Parameters
+    ----------
+    fig : plotly.graph_objects.Figure
+        The Campbell diagram, changed in place.
+    torsion_hz : float
+        The torsional natural frequency, Hz, finite and > 0.
+    text : str, optional
+        Label before the frequency; default "torsion".
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        ``fig`` itself.
+
+    Raises
+    ------
+    ValueError
+        If ``torsion_hz`` is not a finite frequency > 0.
+    """
     f = float(torsion_hz)
     if not (math.isfinite(f) and f > 0):
         raise ValueError(f"torsion_hz={torsion_hz!r}: it must be a frequency > 0 Hz")

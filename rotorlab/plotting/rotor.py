@@ -13,7 +13,7 @@ import math
 import numpy as np
 import plotly.graph_objects as go
 
-from ..linear.campbell import CampbellResult, _critical_speeds
+from ..linear.campbell import CampbellResult
 from ..linear.modal import ModalResult
 from ..rotor.components import Disc
 from ..rotor.supports import Joint
@@ -93,11 +93,7 @@ def _campbell_data(result: CampbellResult, orders, reference, selected):
                    yanchor="bottom", font=dict(color=_ORDER_COLOR))
               for o, ((_, xe), (_, ye)) in zip(orders, lines, strict=True)]
     # critical speeds of the orders shown (those the result lacks are found the same way)
-    known = [c for c in result.critical_speeds if c.order in orders]
-    missing = tuple(o for o in orders if o not in result.orders)
-    if missing:
-        known += _critical_speeds(speeds, freqs, result.whirl, missing)
-    known.sort(key=lambda c: c.speed)
+    known = sorted(result.critical_speeds_of(orders), key=lambda c: c.speed)
     data.append(dict(
         x=[c.rpm for c in known], y=[c.frequency_hz for c in known],
         customdata=[[_order_label(c.order), c.whirl, c.branch + 1] for c in known],
@@ -129,21 +125,42 @@ def _campbell_data(result: CampbellResult, orders, reference, selected):
 
 def campbell_figure(result: CampbellResult, *, orders=None, reference=None, selected=None,
                     fig=None) -> go.Figure:
-    """Campbell diagram: natural frequencies (Hz) of the tracked branches against the speed
-    (rpm), coloured by whirl (forward, backward, mixed/planar, point by point along each
-    branch), the excitation ``orders`` (default: the result's own) as grey lines labelled
-    "1×", "2×", …, and the critical speeds (crossings of the branches with those lines) as
-    rings in the colour of their whirl, with speed, frequency, order and whirl in the hover.
+    """Campbell diagram: natural frequencies (Hz) of the tracked branches against the speed (rpm).
 
-    ``reference``: optional dict of curves to draw dotted, e.g. a closed form, with keys
-    ``forward_hz`` and/or ``backward_hz`` (arrays of shape (n_speeds, k) in Hz over
-    ``result.speeds``, or over ``reference["speeds"]`` in rad/s) and ``name``. Values above
-    the highest branch are not drawn. ``selected``: optional (speed rad/s, frequency Hz[,
-    label]) marked with a star, e.g. the mode shown beside the diagram.
+    Branches coloured by whirl (forward, backward, mixed/planar, point by point along each
+    branch), the excitation ``orders`` as grey lines labelled "1×", "2×", …, and the critical
+    speeds (crossings of the branches with those lines) as rings in the colour of their whirl,
+    with speed, frequency, order and whirl in the hover. The figure has 8 traces whatever the
+    input: forward, backward and mixed/planar branches, order lines, critical speeds,
+    reference forward, reference backward, selected point.
 
-    The figure has 8 traces whatever the input: forward, backward and mixed/planar branches,
-    order lines, critical speeds, reference forward, reference backward, selected point.
-    With ``fig`` (a figure this function made before) they are updated in place."""
+    Parameters
+    ----------
+    result : CampbellResult
+        The diagram (:func:`rotorlab.campbell`).
+    orders : sequence of float, optional
+        Excitation orders, each finite and > 0; default the result's own.
+    reference : dict, optional
+        Curves to draw dotted, e.g. a closed form, with keys ``forward_hz`` and/or
+        ``backward_hz`` (arrays of shape (n_speeds, k) in Hz over ``result.speeds``, or over
+        ``reference["speeds"]`` in rad/s) and ``name``. Values above the highest branch are not
+        drawn.
+    selected : tuple, optional
+        (speed in rad/s, frequency in Hz[, label]) marked with a star, e.g. the mode shown
+        beside the diagram.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    ValueError
+        If an order is not a finite number > 0.
+    """
     orders = tuple(float(o) for o in (result.orders if orders is None else orders))
     for o in orders:
         if not (math.isfinite(o) and o > 0):
@@ -246,14 +263,35 @@ def _mode_shape_3d_data(modal_result: ModalResult, mode: int):
 
 
 def mode_shape_figure(modal_result: ModalResult, mode: int, *, fig=None) -> go.Figure:
-    """3-D whirl of the shaft in ``mode`` (index, 0 = lowest) of ``modal_result``: the
-    deflected centre line at t = 0 (thick) and T/8 later (the sense of the whirl), at ten
-    more phases of one period (thin), the orbit of every node, the undeformed axis, rings at
-    the discs (schematic size) and markers at the supports. Axial position in mm; the
-    deflections are the mode shape normalised to a largest translation of 1.
+    """3-D whirl of the shaft in one mode.
 
-    The figure has 7 traces whatever the rotor; with ``fig`` (a figure this function made
-    before) they and the title are updated in place."""
+    The deflected centre line at t = 0 (thick) and T/8 later (the sense of the whirl), at
+    eleven more phases of one period (every twelfth of it; thin), the orbit of every node, the
+    undeformed axis, rings at the discs (schematic size) and markers at the supports. Axial
+    position in mm; the deflections are the mode shape normalised to a largest translation of
+    1. The figure has 7 traces whatever the rotor.
+
+    Parameters
+    ----------
+    modal_result : ModalResult
+        The modes (:func:`rotorlab.modal`).
+    mode : int
+        Mode index, 0 = lowest, in [0, n_modes − 1].
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces and title are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    TypeError
+        If ``mode`` is not an integer.
+    ValueError
+        If ``mode`` is out of range.
+    """
     mode = _check_mode(modal_result, mode)
     data = _mode_shape_3d_data(modal_result, mode)
     title = _mode_title(modal_result, mode)
@@ -310,11 +348,34 @@ def _mode_shape_2d_data(modal_result: ModalResult, mode: int):
 
 
 def mode_shape_2d_figure(modal_result: ModalResult, mode: int, *, fig=None) -> go.Figure:
-    """The whirl of ``mode`` (index, 0 = lowest) along the shaft, split into its forward
-    and backward circular parts: u_x + i·u_y = r₊e<sup>iωt</sup> + r₋e<sup>−iωt</sup>.
-    A purely forward mode has r₋ = 0; a mixed mode has both, the sense changing where
-    they cross. Amplitudes of the shape normalised to a largest translation of 1; vertical
-    lines at the discs, diamonds at the supports. 4 traces, updated in place given ``fig``."""
+    """The whirl of one mode along the shaft, split into its forward and backward circular parts.
+
+    u_x + i·u_y = r₊e<sup>iωt</sup> + r₋e<sup>−iωt</sup>. A purely forward mode has r₋ = 0; a
+    mixed mode has both, the sense changing where they cross. Amplitudes of the shape
+    normalised to a largest translation of 1; vertical lines at the discs, diamonds at the
+    supports. 4 traces.
+
+    Parameters
+    ----------
+    modal_result : ModalResult
+        The modes (:func:`rotorlab.modal`).
+    mode : int
+        Mode index, 0 = lowest, in [0, n_modes − 1].
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces and title are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    TypeError
+        If ``mode`` is not an integer.
+    ValueError
+        If ``mode`` is out of range.
+    """
     mode = _check_mode(modal_result, mode)
     data = _mode_shape_2d_data(modal_result, mode)
     title = _mode_title(modal_result, mode)

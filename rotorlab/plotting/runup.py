@@ -89,10 +89,35 @@ def _natural_xy(result: RunupAnalysis, as_order: bool):
 
 def stft_campbell_figure(result: RunupAnalysis, *, dynamic_range_db: float = 60.0,
                          top_db: float | None = None, fig=None) -> go.Figure:
-    """The STFT Campbell diagram: amplitude (dB re 1 m/s², 0-peak) against shaft speed (rpm)
-    and frequency (Hz), with the order lines 1×, 2×, BPFO (radial lines through the origin)
-    and the linear model's natural frequencies (dashed). ``dynamic_range_db`` (dB, 1–200)
-    below ``top_db`` (default: the strongest bin) is coloured; 5 traces."""
+    """The STFT Campbell diagram of a run-up.
+
+    Amplitude (dB re 1 m/s², 0-peak) against shaft speed (rpm) and frequency (Hz), with the
+    order lines 1×, 2×, BPFO (radial lines through the origin) and the linear model's natural
+    frequencies (dashed). 5 traces.
+
+    Parameters
+    ----------
+    result : RunupAnalysis
+        The run-up analysis.
+    dynamic_range_db : float, optional
+        Range coloured below ``top_db``, dB, in [1, 200]; default 60.
+    top_db : float, optional
+        Top of the colour range, dB re 1 m/s² (any finite value); default the strongest bin.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    TypeError
+        If ``result`` is not a RunupAnalysis.
+    ValueError
+        If ``dynamic_range_db`` or ``top_db`` is out of range.
+    """
     r = _check(result)
     s = r.stft
     z = _db(s.amplitude)
@@ -132,9 +157,35 @@ def stft_campbell_figure(result: RunupAnalysis, *, dynamic_range_db: float = 60.
 
 def order_map_figure(result: RunupAnalysis, *, dynamic_range_db: float = 60.0,
                      top_db: float | None = None, fig=None) -> go.Figure:
-    """The order map: amplitude (dB re 1 m/s²) against shaft speed (rpm) and order
-    (cycles/rev), from order tracking; the orders 1×, 2×, BPFO are horizontal lines and the
-    natural frequencies, fixed in Hz, become hyperbolae order = 60·f/rpm (dashed); 5 traces."""
+    """The order map of a run-up, from order tracking.
+
+    Amplitude (dB re 1 m/s²) against shaft speed (rpm) and order (cycles/rev); the orders 1×,
+    2×, BPFO are horizontal lines and the natural frequencies, fixed in Hz, become hyperbolae
+    order = 60·f/rpm (dashed). 5 traces.
+
+    Parameters
+    ----------
+    result : RunupAnalysis
+        The run-up analysis.
+    dynamic_range_db : float, optional
+        Range coloured below ``top_db``, dB, in [1, 200]; default 60.
+    top_db : float, optional
+        Top of the colour range, dB re 1 m/s² (any finite value); default the strongest bin.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    TypeError
+        If ``result`` is not a RunupAnalysis.
+    ValueError
+        If ``dynamic_range_db`` or ``top_db`` is out of range.
+    """
     r = _check(result)
     m = r.order_map
     z = _db(m.amplitude)
@@ -173,8 +224,27 @@ def order_map_figure(result: RunupAnalysis, *, dynamic_range_db: float = 60.0,
 
 
 def order_cut_figure(result: RunupAnalysis, *, fig=None) -> go.Figure:
-    """Amplitude (0-peak, m/s², logarithmic) of the orders 1×, 2× and BPFO against shaft
-    speed, read from the order map; 3 traces."""
+    """Amplitude of the orders 1×, 2× and BPFO against shaft speed, read from the order map.
+
+    0-peak, m/s², on a logarithmic axis; speed in rpm. 3 traces.
+
+    Parameters
+    ----------
+    result : RunupAnalysis
+        The run-up analysis.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    TypeError
+        If ``result`` is not a RunupAnalysis.
+    """
     r = _check(result)
     data = []
     for key in _CUT_KEYS:
@@ -202,10 +272,30 @@ def order_cut_figure(result: RunupAnalysis, *, fig=None) -> go.Figure:
 
 
 def runup_spectra_figure(result: RunupAnalysis, *, fig=None) -> go.Figure:
-    """Side by side, for the same samples (the record above ``min_speed``): the fixed-rate
-    amplitude spectrum against frequency, with the band each order line swept during the
-    record shaded — its power is smeared over that band — and the order spectrum against
-    order, where the same lines are sharp; 1×, 2×, BPFO marked. 4 traces."""
+    """Fixed-rate spectrum beside order spectrum, for the same samples.
+
+    The samples are the record above ``min_speed``. Left: the fixed-rate amplitude spectrum
+    against frequency (Hz), with the band each order line swept during the record shaded — its
+    power is smeared over that band; right: the order spectrum against order, where the same
+    lines are sharp; 1×, 2×, BPFO marked. Amplitudes 0-peak, m/s². 4 traces.
+
+    Parameters
+    ----------
+    result : RunupAnalysis
+        The run-up analysis.
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    TypeError
+        If ``result`` is not a RunupAnalysis.
+    """
     r = _check(result)
     fs_, os_ = r.fixed_spectrum, r.order_spectrum
     fmax = float(r.stft.frequencies_hz[-1])

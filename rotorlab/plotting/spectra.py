@@ -3,13 +3,14 @@ amplitude spectrum and the envelope spectrum, with the kinematic fault lines mar
 (harmonics solid, sidebands dashed, each labelled in its hover text) and, optionally, a
 healthy bearing beside the damaged one — overlaid, or in a second column.
 
-The builders take a :class:`DefectSpectra`, a plain record of one analysed signal that
-:func:`defect_spectra` makes from a :class:`~rotorlab.sim.BearingSimulation` (no plotly in
-it). Every builder has the signature ``fn(result, *, ..., fig=None) -> go.Figure``; given a
-figure it made before (e.g. a ``go.FigureWidget``) it writes the new data into the same
-traces — the trace count is fixed by the layout alone (``compare``), never by the data —
-which is what the apps do inside ``fig.batch_update()``. Labels are Unicode and plotly's
-``<sub>``/``<sup>``: no LaTeX (it does not render offline under Voilà).
+The builders take a :class:`~rotorlab.signal.defect_analysis.DefectSpectra`, a plain record
+of one analysed signal that :func:`rotorlab.signal.defect_analysis.defect_spectra` makes from
+a :class:`~rotorlab.sim.BearingSimulation` (no plotly in it). Every builder has the
+signature ``fn(result, *, ..., fig=None) -> go.Figure``; given a figure it made before (e.g.
+a ``go.FigureWidget``) it writes the new data into the same traces — the trace count is
+fixed by the layout alone (``compare``), never by the data — which is what the apps do
+inside ``fig.batch_update()``. Labels are Unicode and plotly's ``<sub>``/``<sup>``: no LaTeX
+(it does not render offline under Voilà).
 """
 
 from __future__ import annotations
@@ -19,13 +20,7 @@ import plotly.graph_objects as go
 from plotly.subplots import make_subplots
 
 from ..signal import fault_markers
-from ..signal.defect_analysis import (  # noqa: F401 - re-exported for the app
-    DEFECT_KINDS,
-    DefectSpectra,
-    anti_alias_decimate,
-    defect_spectra,
-    envelope_max_frequency,
-)
+from ..signal.defect_analysis import DefectSpectra
 from .theme import COLORS, apply_theme, update_traces_in_place
 
 #: Marker families drawn on every spectrum, (defect of :func:`fault_markers`, short name);
@@ -167,11 +162,37 @@ def _time_window(result: DefectSpectra, start: float, window: float) -> np.ndarr
 
 def time_signal_figure(result: DefectSpectra, *, window: float = 0.1, start: float = 0.05,
                        compare: str = "overlay", fig=None):
-    """A short window (``window`` s from ``start`` s, clipped to the record): the signal on
-    top, below it its envelope in the envelope band (its own scale: the band often holds a
-    small part of the signal). The healthy bearing is overlaid in grey
-    (``compare="overlay"``) or drawn in a second column (``"columns"``); 4 traces either
-    way."""
+    """A short window of the time signal and its envelope, the healthy bearing beside it.
+
+    The signal on top, below it its envelope in the envelope band (its own scale: the band
+    often holds a small part of the signal). The healthy bearing is overlaid in grey
+    (``compare="overlay"``) or drawn in a second column (``"columns"``); 4 traces either way.
+    Time in ms, acceleration in the result's unit.
+
+    Parameters
+    ----------
+    result : DefectSpectra
+        The analysed signal (:func:`rotorlab.signal.defect_analysis.defect_spectra`).
+    window : float, optional
+        Length of the window, s; default 0.1.
+    start : float, optional
+        Start of the window, s, clipped to the record; default 0.05.
+    compare : {"overlay", "columns"}, optional
+        Layout of the healthy bearing; default "overlay".
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place (rebuilt into it
+        when its kind differs).
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    ValueError
+        If ``compare`` is unknown.
+    """
     compare = _check_compare(compare)
 
     def pair(r):
@@ -220,9 +241,25 @@ def time_signal_figure(result: DefectSpectra, *, window: float = 0.1, start: flo
 
 
 def display_decimate(f: np.ndarray, a: np.ndarray, n_bins: int = _DISPLAY_BINS):
-    """Points to draw of a spectrum on a logarithmic frequency axis: the largest sample in
-    each of ``n_bins`` log-spaced bins above ``_LOWEST_HZ`` (so every line keeps its
-    height); where a bin holds at most one sample every sample is kept."""
+    """Points to draw of a spectrum on a logarithmic frequency axis.
+
+    The largest sample in each of ``n_bins`` log-spaced bins above ``_LOWEST_HZ`` (5 Hz), so
+    every line keeps its height; where a bin holds at most one sample every sample is kept.
+
+    Parameters
+    ----------
+    f : ndarray
+        (n,) frequencies, Hz, ascending.
+    a : ndarray
+        (n,) amplitudes (any unit).
+    n_bins : int, optional
+        Number of log-spaced bins; default 1500.
+
+    Returns
+    -------
+    (f, a) : tuple of ndarray
+        The samples kept, at most ``n_bins`` of them, in frequency order.
+    """
     keep = f >= _LOWEST_HZ
     f, a = f[keep], a[keep]
     if f.size <= n_bins:
@@ -269,10 +306,31 @@ def _found_trace(**data):
 
 
 def amplitude_spectrum_figure(result: DefectSpectra, *, compare: str = "overlay", fig=None):
-    """Amplitude spectrum (0-peak, logarithmic axes from 5 Hz to fs/2) of the signal, the
-    envelope band shaded, the fault lines marked; the healthy bearing overlaid in grey
-    (``compare="overlay"``, 13 traces) or in a second column (``"columns"``, 24 traces).
-    Both columns share the y range, so their levels compare directly."""
+    """Amplitude spectrum of the signal with the envelope band and the fault lines marked.
+
+    0-peak, logarithmic axes from 5 Hz to fs/2, the envelope band shaded; the healthy bearing
+    overlaid in grey (``compare="overlay"``, 13 traces) or in a second column (``"columns"``,
+    24 traces). Both columns share the y range, so their levels compare directly.
+
+    Parameters
+    ----------
+    result : DefectSpectra
+        The analysed signal.
+    compare : {"overlay", "columns"}, optional
+        Layout of the healthy bearing; default "overlay".
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    ValueError
+        If ``compare`` is unknown.
+    """
     compare = _check_compare(compare)
     lo, hi = _spectrum_range(result, True)
     fmax = result.fs / 2.0
@@ -356,10 +414,32 @@ def _envelope_part(r: DefectSpectra | None, fmax: float):
 
 
 def envelope_spectrum_figure(result: DefectSpectra, *, compare: str = "overlay", fig=None):
-    """Envelope spectrum (0-peak, linear axes, 0 … ``result.max_frequency_hz``) with the
-    fault lines marked and the lines :func:`~rotorlab.signal.match_peaks` found circled; the
-    healthy bearing (enveloped in the same band) overlaid in grey (``compare="overlay"``,
-    13 traces) or in a second column with its own y range (``"columns"``, 23 traces)."""
+    """Envelope spectrum with the fault lines marked and the lines found circled.
+
+    0-peak, linear axes, 0 … ``result.max_frequency_hz``; the lines
+    :func:`~rotorlab.signal.match_peaks` found are circled. The healthy bearing (enveloped in
+    the same band) is overlaid in grey (``compare="overlay"``, 13 traces) or in a second column
+    with its own y range (``"columns"``, 23 traces).
+
+    Parameters
+    ----------
+    result : DefectSpectra
+        The analysed signal.
+    compare : {"overlay", "columns"}, optional
+        Layout of the healthy bearing; default "overlay".
+    fig : plotly.graph_objects.Figure, optional
+        A figure this function made before: its traces are updated in place.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+
+    Raises
+    ------
+    ValueError
+        If ``compare`` is unknown.
+    """
     compare = _check_compare(compare)
     fmax = float(result.max_frequency_hz)
     env, top = _envelope_part(result, fmax)

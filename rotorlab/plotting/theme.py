@@ -21,7 +21,22 @@ FONT = dict(family="system-ui, -apple-system, Segoe UI, Roboto, sans-serif", siz
 
 
 def apply_theme(fig: go.Figure, *, height: int | None = None, title: str | None = None):
-    """Apply the rotorlab theme to ``fig`` in place and return it."""
+    """Apply the rotorlab theme to a figure in place.
+
+    Parameters
+    ----------
+    fig : plotly.graph_objects.Figure
+        The figure (a ``go.FigureWidget`` too).
+    height : int, optional
+        Figure height, px; default None (unchanged).
+    title : str, optional
+        Title, left-aligned; default None (none, and a smaller top margin).
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        ``fig`` itself.
+    """
     fig.update_layout(
         template="plotly_white",
         font=FONT,
@@ -45,9 +60,22 @@ def apply_theme(fig: go.Figure, *, height: int | None = None, title: str | None 
 
 
 def update_traces_in_place(fig, data: list[dict]) -> None:
-    """Write new trace data (one dict of properties per trace, same order) into ``fig``.
+    """Write new trace data into a figure, one dict of properties per trace, same order.
 
     With a ``go.FigureWidget`` this sends one message per batch: callers wrap it in
-    ``fig.batch_update()``."""
+    ``fig.batch_update()``.
+
+    Parameters
+    ----------
+    fig : plotly.graph_objects.Figure
+        The figure whose traces are updated.
+    data : list of dict
+        Properties for each of ``fig.data``, in order (as many dicts as traces).
+
+    Raises
+    ------
+    ValueError
+        If ``data`` and ``fig.data`` differ in length.
+    """
     for trace, props in zip(fig.data, data, strict=True):
         trace.update(props)

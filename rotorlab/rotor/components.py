@@ -11,9 +11,26 @@ from ..materials import STEEL, Material
 
 @dataclass(frozen=True)
 class Disc:
-    """A rigid disc at shaft node ``node``.
+    """A rigid disc at a shaft node.
 
-    mass (kg), polar_inertia Iₚ and diametral_inertia I_d (kg·m², about the disc's centre).
+    Parameters
+    ----------
+    node : int
+        Shaft node, ≥ 0 (the :class:`~rotorlab.rotor.model.Rotor` checks that it exists).
+    mass : float
+        Mass, kg, in [1e-21, 1e9].
+    polar_inertia : float
+        Polar moment of inertia Iₚ about the disc's centre, kg·m², 0 or in [1e-21, 1e9].
+    diametral_inertia : float
+        Diametral moment of inertia I_d about the disc's centre, kg·m², 0 or in
+        [1e-21, 1e9].
+    name : str
+        Label (default "").
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
     """
 
     node: int
@@ -32,8 +49,37 @@ class Disc:
     def from_geometry(cls, node: int, outer_diameter: float, width: float,
                       inner_diameter: float = 0.0, material: Material = STEEL,
                       name: str = "") -> Disc:
-        """A cylinder of ``width`` (m) between ``inner_diameter`` and ``outer_diameter`` (m):
-        m = ρπ(D² − d²)w/4, Iₚ = m(D² + d²)/8, I_d = Iₚ/2 + m w²/12."""
+        """A cylindrical disc from its dimensions and material.
+
+        A cylinder of ``width`` between ``inner_diameter`` and ``outer_diameter``:
+        m = ρπ(D² − d²)w/4, Iₚ = m(D² + d²)/8, I_d = Iₚ/2 + m w²/12.
+
+        Parameters
+        ----------
+        node : int
+            Shaft node, ≥ 0.
+        outer_diameter : float
+            Outer diameter D, m, in [1e-28, 100].
+        width : float
+            Axial width w, m, in [1e-28, 100].
+        inner_diameter : float, optional
+            Bore d, m, ≥ 0 and smaller than ``outer_diameter``; default 0 (solid).
+        material : Material, optional
+            Material (its density ρ is used); default :data:`rotorlab.materials.STEEL`.
+        name : str, optional
+            Label (default "").
+
+        Returns
+        -------
+        Disc
+            The disc, its mass and inertias derived.
+
+        Raises
+        ------
+        TypeError, ValueError
+            If an argument has the wrong type or lies outside its range, or the derived mass or
+            inertia lies outside the range of :class:`Disc` (the message names the dimensions).
+        """
         outer_diameter = v.bounded("outer_diameter", outer_diameter, v.MAX_LENGTH, "m",
                                    kind="positive")
         width = v.bounded("width", width, v.MAX_LENGTH, "m", kind="positive")
@@ -53,13 +99,29 @@ class Disc:
 
     @property
     def inertia_ratio(self) -> float:
-        """Iₚ/I_d: 2 for a thin disc, below 1 for a long drum."""
+        """Inertia ratio Iₚ/I_d, dimensionless.
+
+        2 for a thin disc, below 1 for a long drum; math.inf if I_d = 0.
+        """
         return self.polar_inertia / self.diametral_inertia if self.diametral_inertia else math.inf
 
 
 @dataclass(frozen=True)
 class PointMass:
-    """A translational mass (kg) at shaft node ``node`` (no rotary inertia)."""
+    """A translational mass at a shaft node (no rotary inertia).
+
+    Parameters
+    ----------
+    node : int
+        Shaft node, ≥ 0.
+    mass : float
+        Mass, kg, in [1e-21, 1e9].
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
+    """
 
     node: int
     mass: float
@@ -71,8 +133,23 @@ class PointMass:
 
 @dataclass(frozen=True)
 class Unbalance:
-    """An unbalance at ``node``: ``magnitude`` = mass × radius (kg·m) at angle ``phase``
-    (rad, from +x towards +y at t = 0). It rotates with the shaft."""
+    """An unbalance at a shaft node; it rotates with the shaft.
+
+    Parameters
+    ----------
+    node : int
+        Shaft node, ≥ 0.
+    magnitude : float
+        Mass × radius, kg·m, 0 or in [1e-21, 1e9].
+    phase : float
+        Angle of the unbalance at t = 0, rad, from +x towards +y (any finite value; default
+        0).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
+    """
 
     node: int
     magnitude: float
@@ -85,7 +162,25 @@ class Unbalance:
 
     @classmethod
     def coerce(cls, item) -> Unbalance:
-        """Accept an Unbalance or a tuple (node, magnitude[, phase])."""
+        """Accept an Unbalance or a tuple (node, magnitude[, phase]).
+
+        Parameters
+        ----------
+        item : Unbalance, tuple or list
+            An :class:`Unbalance`, or its fields (node, mass·radius in kg·m[, phase in rad]).
+
+        Returns
+        -------
+        Unbalance
+            ``item`` itself, or the Unbalance built from it.
+
+        Raises
+        ------
+        TypeError
+            If ``item`` is neither, or has the wrong number of entries.
+        ValueError
+            If a field lies outside its range.
+        """
         if isinstance(item, Unbalance):
             return item
         if not isinstance(item, list | tuple):

@@ -44,13 +44,36 @@ MIN_LENGTH = 1e-6
 
 def shear_coefficient(inner_diameter: float, outer_diameter: float, poisson_ratio: float,
                       formula: str = "cowper") -> float:
-    """Timoshenko shear coefficient κ of a (hollow) circular section, m = d_i/d_o.
+    """Timoshenko shear coefficient κ of a (hollow) circular section.
 
+    With m = d_i/d_o:
     "cowper" (default; Cowper, *J. Appl. Mech.* 33, 1966, table 1, hollow circle):
     κ = 6(1 + ν)(1 + m²)² / [(7 + 6ν)(1 + m²)² + (20 + 12ν) m²], which for a solid shaft is
     6(1 + ν)/(7 + 6ν) = 0.886 at ν = 0.3 (ROSS's default too).
     "hutchinson" (Hutchinson, *J. Appl. Mech.* 68, 2001): 0.712 for the solid shaft at ν = 0.3.
-    The choice moves the frequencies of slender shafts by far less than 0.1 %."""
+    The choice moves the frequencies of slender shafts by far less than 0.1 %.
+
+    Parameters
+    ----------
+    inner_diameter : float
+        Inner diameter d_i, m (0 for a solid shaft); not checked.
+    outer_diameter : float
+        Outer diameter d_o, m, > 0; not checked.
+    poisson_ratio : float
+        ν, dimensionless; not checked.
+    formula : {"cowper", "hutchinson"}, optional
+        Which formula (default "cowper").
+
+    Returns
+    -------
+    float
+        κ, dimensionless.
+
+    Raises
+    ------
+    ValueError
+        If ``formula`` is unknown.
+    """
     r2 = (inner_diameter / outer_diameter) ** 2
     r12 = (1.0 + r2) ** 2
     nu = poisson_ratio
@@ -69,12 +92,20 @@ class ShaftSection:
     Parameters
     ----------
     length : float
-        Section length in m.
-    outer_diameter, inner_diameter : float
-        Diameters in m; 0 ≤ inner < outer.
+        Section length, m, in [1e-6, 100].
+    outer_diameter : float
+        Outer diameter, m, in [1e-6, 100].
+    inner_diameter : float
+        Inner diameter, m, 0 ≤ inner < outer (default 0, solid).
     material : Material
+        Shaft material (default :data:`rotorlab.materials.STEEL`).
     n_elements : int
-        Number of finite elements in this section (≥ 1).
+        Number of finite elements in this section, in [1, 10000] (default 1).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
     """
 
     length: float
@@ -100,28 +131,48 @@ class ShaftSection:
 
     @property
     def area(self) -> float:
-        """Cross-section area in m²."""
+        """Cross-section area, m²."""
         return math.pi / 4.0 * (self.outer_diameter**2 - self.inner_diameter**2)
 
     @property
     def second_moment(self) -> float:
-        """Diametral second moment of area I in m⁴ (the polar one is 2I)."""
+        """Diametral second moment of area I, m⁴ (the polar one is 2I)."""
         return math.pi / 64.0 * (self.outer_diameter**4 - self.inner_diameter**4)
 
     @property
     def mass(self) -> float:
-        """Mass in kg."""
+        """Mass of the section, kg."""
         return self.material.density * self.area * self.length
 
 
 def plane_matrices(length, section: ShaftSection, shear: bool = True,
                    rotary_inertia: bool = True):
-    """Mass (translational + rotary), stiffness and rotary-inertia matrices of one element in
-    one bending plane on (w₁, s₁, w₂, s₂), s = dw/dz (Friswell et al. 2010, eqs. 5.69–5.75;
-    Φ = 12EI/(κGAL²), Φ = 0 for Euler–Bernoulli).
+    """Element matrices of one element in one bending plane on (w₁, s₁, w₂, s₂), s = dw/dz.
 
-    Returns (M, K, R) where R is the rotary-inertia matrix per unit ρI; the element's rotary
-    mass is ρI·R and its gyroscopic coupling uses ρ(2I)·R."""
+    Mass (translational + rotary), stiffness and rotary-inertia matrices (Friswell et al.
+    2010, eqs. 5.69–5.75; Φ = 12EI/(κGAL²), Φ = 0 for Euler–Bernoulli).
+
+    Parameters
+    ----------
+    length : float
+        Element length L, m (not checked).
+    section : ShaftSection
+        The section the element belongs to (diameters and material).
+    shear : bool, optional
+        Include shear deformation with Cowper's κ (Timoshenko; default True).
+    rotary_inertia : bool, optional
+        Include the rotary inertia in M (default True).
+
+    Returns
+    -------
+    M : ndarray
+        (4, 4) mass matrix, kg, kg·m, kg·m².
+    K : ndarray
+        (4, 4) stiffness matrix, N/m, N, N·m.
+    R : ndarray
+        (4, 4) rotary-inertia matrix per unit ρI, 1/m, 1, m: the element's rotary mass is ρI·R
+        and its gyroscopic coupling uses ρ(2I)·R.
+    """
     L = float(length)
     mat = section.material
     E, G, rho = mat.youngs_modulus, mat.shear_modulus, mat.density
@@ -166,8 +217,28 @@ def plane_matrices(length, section: ShaftSection, shear: bool = True,
 
 def element_matrices(length, section: ShaftSection, shear: bool = True,
                      rotary_inertia: bool = True):
-    """Global 8×8 mass, stiffness and gyroscopic matrices of one element on
-    (u_x1, u_y1, φ_x1, φ_y1, u_x2, u_y2, φ_x2, φ_y2). G multiplies Ω q̇."""
+    """Global 8×8 mass, stiffness and gyroscopic matrices of one element.
+
+    On (u_x1, u_y1, φ_x1, φ_y1, u_x2, u_y2, φ_x2, φ_y2), with the sign conventions of the
+    module notes. G multiplies Ω q̇.
+
+    Parameters
+    ----------
+    length : float
+        Element length, m (not checked).
+    section : ShaftSection
+        The section the element belongs to.
+    shear : bool, optional
+        Timoshenko (True, default) or Euler–Bernoulli elements.
+    rotary_inertia : bool, optional
+        Include the rotary inertia (default True).
+
+    Returns
+    -------
+    M, K, G : ndarray
+        (8, 8) each: mass (SI), stiffness (SI) and gyroscopic (kg·m², per rad/s of spin)
+        matrices.
+    """
     Mp, Kp, R = plane_matrices(length, section, shear, rotary_inertia)
     Rp = section.material.density * 2.0 * section.second_moment * R  # polar: J = 2I
     M = np.zeros((8, 8))
@@ -185,7 +256,22 @@ def element_matrices(length, section: ShaftSection, shear: bool = True,
 
 
 def gravity_load(length, section: ShaftSection, g: float = 9.80665):
-    """Consistent nodal load (8,) of the element's own weight acting in −y (N, N·m)."""
+    """Consistent nodal load of the element's own weight acting in −y.
+
+    Parameters
+    ----------
+    length : float
+        Element length, m.
+    section : ShaftSection
+        The section (its area and density).
+    g : float, optional
+        Gravitational acceleration, m/s²; default 9.80665 (standard gravity).
+
+    Returns
+    -------
+    ndarray
+        (8,) nodal forces and moments, N and N·m, on the element's DOFs.
+    """
     q = -section.material.density * section.area * g
     L = float(length)
     plane = q * L * np.array([0.5, L / 12.0, 0.5, -L / 12.0])
@@ -195,8 +281,25 @@ def gravity_load(length, section: ShaftSection, g: float = 9.80665):
 
 
 def torsional_matrices(length, section: ShaftSection):
-    """Torsion element: stiffness GJ/L [[1, −1], [−1, 1]] and consistent polar mass
-    ρJL/6 [[2, 1], [1, 2]] (J = 2I, polar second moment)."""
+    """Torsion element: consistent polar mass and stiffness.
+
+    Stiffness GJ/L [[1, −1], [−1, 1]] and consistent polar mass ρJL/6 [[2, 1], [1, 2]]
+    (J = 2I, polar second moment).
+
+    Parameters
+    ----------
+    length : float
+        Element length L, m.
+    section : ShaftSection
+        The section (its second moment and material).
+
+    Returns
+    -------
+    M : ndarray
+        (2, 2) polar mass, kg·m².
+    K : ndarray
+        (2, 2) torsional stiffness, N·m/rad.
+    """
     L = float(length)
     J = 2.0 * section.second_moment
     k = section.material.shear_modulus * J / L

@@ -12,10 +12,10 @@ import numpy as np
 from .. import _validate as v
 from .components import Disc, PointMass
 from .elements import NODE_DOFS, ShaftSection, element_matrices, gravity_load
-from .supports import BallBearingSupport, Belt, Housing, Joint, LinearBearing
+from .supports import BallBearingSupport, Belt, Joint, LinearBearing
 
 GRAVITY = 9.80665  # m/s², standard gravity
-_SUPPORT_TYPES = (LinearBearing, Joint, Housing, Belt, BallBearingSupport)
+_SUPPORT_TYPES = (LinearBearing, Joint, Belt, BallBearingSupport)
 
 
 class _Assembler:
@@ -68,9 +68,32 @@ class _Assembler:
 
 @dataclass(frozen=True)
 class AssembledRotor:
-    """Global matrices of a rotor on all DOFs (constrained ones included) and the index of the
-    free DOFs. Shapes (n, n); ``gravity`` (n,) is the weight load in −y (N, N·m);
-    ``static_load`` (n,) the weight plus the supports' constant forces (a belt's pull)."""
+    """Global matrices of a rotor on all DOFs (constrained ones included) and the free DOFs.
+
+    Made by :attr:`Rotor.assembled`. n DOFs: four per shaft node (u_x, u_y, φ_x, φ_y; see
+    :mod:`rotorlab.rotor.elements`), then two per housing.
+
+    Attributes
+    ----------
+    M : ndarray
+        (n, n) mass matrix (kg, kg·m, kg·m²).
+    K : ndarray
+        (n, n) stiffness matrix (N/m, N/rad, N·m/rad).
+    C : ndarray
+        (n, n) damping matrix of the supports (N·s/m, N·m·s/rad).
+    G : ndarray
+        (n, n) gyroscopic matrix, skew-symmetric, multiplied by Ω q̇ (kg·m²).
+    gravity : ndarray
+        (n,) the weight load in −y, N and N·m (housings' weights included).
+    free : ndarray of int
+        Indices of the DOFs not removed by a :class:`~rotorlab.rotor.supports.Joint`.
+    labels : tuple of str
+        Name of every DOF, e.g. "u_y[3]" or "housing 2 u_x".
+    housing_dofs : dict
+        {index of the support in ``Rotor.supports``: its housing's two global DOF indices}.
+    static_load : ndarray
+        (n,) the weight plus the supports' constant forces (a belt's pull), N and N·m.
+    """
 
     M: np.ndarray
     K: np.ndarray
@@ -83,7 +106,15 @@ class AssembledRotor:
     static_load: np.ndarray
 
     def reduced(self):
-        """(M, K, C, G) restricted to the free DOFs (computed once; do not modify them)."""
+        """The matrices restricted to the free DOFs.
+
+        Computed once; do not modify them.
+
+        Returns
+        -------
+        M, K, C, G : ndarray
+            (n_free, n_free) each, units as the full matrices.
+        """
         return self._reduced
 
     @cached_property
@@ -94,14 +125,44 @@ class AssembledRotor:
 
 @dataclass(frozen=True)
 class Rotor:
-    """A rotor: ``shaft`` sections from left to right (z = 0 at the left end), ``discs`` and
-    ``point_masses`` at nodes, and ``supports`` (LinearBearing, Joint, Housing, Belt, or a
-    ball-bearing support). ``shear=False`` gives Euler–Bernoulli elements (Rayleigh beams
-    while ``rotary_inertia`` stays True); ``gyroscopic=False`` drops G. Shear deformation uses
-    Cowper's shear coefficient (:func:`rotorlab.rotor.elements.shear_coefficient`).
+    """A rotor: shaft sections, rigid bodies at nodes and supports.
 
     Nodes are numbered 0 … n_elements from the left; :meth:`node_at` finds the node at a
-    position. A rotor with too few supports is valid: its rigid-body modes are reported."""
+    position. A rotor with too few supports is valid: its rigid-body modes are reported.
+    Shear deformation uses Cowper's shear coefficient
+    (:func:`rotorlab.rotor.elements.shear_coefficient`).
+
+    Parameters
+    ----------
+    shaft : ShaftSection or sequence of ShaftSection
+        Sections from left to right (z = 0 at the left end), at least one; stored as a tuple.
+    discs : sequence of Disc
+        Discs at nodes (default none).
+    supports : sequence
+        :class:`~rotorlab.rotor.supports.LinearBearing`,
+        :class:`~rotorlab.rotor.supports.BallBearingSupport` (either possibly in a
+        :class:`~rotorlab.rotor.supports.Housing`), :class:`~rotorlab.rotor.supports.Joint`
+        (one per node), :class:`~rotorlab.rotor.supports.Belt` (default none).
+    point_masses : sequence of PointMass
+        Point masses at nodes (default none).
+    shear : bool
+        False gives Euler–Bernoulli elements (Rayleigh beams while ``rotary_inertia`` stays
+        True); default True.
+    gyroscopic : bool
+        False drops G (default True).
+    rotary_inertia : bool
+        Include the rotary inertia of the shaft elements (default True).
+    name : str
+        Label (default "").
+
+    Raises
+    ------
+    TypeError
+        If an item is not of its kind, a flag not a bool or ``name`` not a string.
+    ValueError
+        If ``shaft`` is empty, an item sits at a node the shaft does not have, two joints
+        share a node, or the mesh's dense matrices would exceed the allocation limit (2 GiB).
+    """
 
     shaft: tuple
     discs: tuple = ()
@@ -160,15 +221,17 @@ class Rotor:
     # --- mesh ----------------------------------------------------------------------------
     @property
     def n_elements(self) -> int:
+        """Number of shaft elements, the sum over the sections."""
         return sum(s.n_elements for s in self.shaft)
 
     @property
     def n_nodes(self) -> int:
+        """Number of shaft nodes, n_elements + 1."""
         return self.n_elements + 1
 
     @property
     def elements(self) -> list[tuple[float, ShaftSection]]:
-        """(length, section) of every element, left to right."""
+        """(length in m, section) of every element, left to right."""
         return [(s.length / s.n_elements, s) for s in self.shaft for _ in range(s.n_elements)]
 
     @property
@@ -178,10 +241,30 @@ class Rotor:
 
     @property
     def length(self) -> float:
+        """Shaft length, m (the position of the last node)."""
         return float(self.node_positions[-1])
 
     def node_at(self, z: float, tol: float = 1e-9) -> int:
-        """The node at axial position ``z`` (m); raises if no node lies within ``tol`` m."""
+        """The node at an axial position.
+
+        Parameters
+        ----------
+        z : float
+            Axial position, m (any finite value).
+        tol : float, optional
+            Largest distance between ``z`` and the node, m, ≥ 0; default 1e-9.
+
+        Returns
+        -------
+        int
+            Index of the nearest node.
+
+        Raises
+        ------
+        ValueError
+            If no node lies within ``tol`` of ``z`` (refine the shaft sections so that a node
+            falls on it), or ``z``/``tol`` is invalid.
+        """
         z = v.real("z", z, "m")
         tol = v.non_negative("tol", tol, "m")
         pos = self.node_positions
@@ -202,7 +285,7 @@ class Rotor:
     # --- assembly ------------------------------------------------------------------------
     @cached_property
     def assembled(self) -> AssembledRotor:
-        """Global matrices (built once per rotor)."""
+        """Global matrices (built once per rotor), as an :class:`AssembledRotor`."""
         asm = _Assembler(self.n_nodes)
         n_shaft = 4 * self.n_nodes
         shaft = {name: np.zeros((n_shaft, n_shaft)) for name in ("M", "K", "G")}
@@ -238,17 +321,15 @@ class Rotor:
         for i, s in enumerate(self.supports):
             if isinstance(s, Joint):
                 fixed += list(4 * s.node + np.array(s.fixed_local_dofs()))
-            elif isinstance(s, LinearBearing):
-                s._stamp(asm)
-            elif isinstance(s, Housing):
-                housing_dofs[i] = s._stamp(asm)
-            else:
-                s._stamp(asm)
+                continue
+            dofs = s._stamp(asm)
+            if dofs is not None:  # the bearing sits in a housing: its two DOFs
+                housing_dofs[i] = dofs
         mats = asm.build()
         gravity = np.zeros(asm.n)
         gravity[: f_nodes.size] = f_nodes
-        for i, dofs in housing_dofs.items():
-            gravity[dofs[1]] -= self.supports[i].mass * GRAVITY
+        for i, dofs in housing_dofs.items():  # a housing's weight rests on its springs
+            gravity[dofs[1]] -= self.supports[i].housing.mass * GRAVITY
         static_load = gravity.copy()
         for s in self.supports:
             if isinstance(s, Belt):
@@ -258,5 +339,16 @@ class Rotor:
                               tuple(asm.labels), housing_dofs, static_load)
 
     def with_supports(self, supports) -> Rotor:
-        """The same rotor on other supports."""
+        """The same rotor on other supports.
+
+        Parameters
+        ----------
+        supports : sequence
+            The new supports (as for :class:`Rotor`).
+
+        Returns
+        -------
+        Rotor
+            A copy with ``supports`` replaced (validated again).
+        """
         return dataclasses.replace(self, supports=tuple(supports))

@@ -1,9 +1,15 @@
-"""Supports of the rotor: linear bearings (with an optional tilting "bushing"), exact joint
-constraints, housings (a mass on its own springs, linked to the shaft by a bearing) and belts.
+"""Supports of the rotor: linear bearings (with an optional tilting "bushing"), ball bearings
+(linearised from the bearing model, rotorlab.bearing), exact joint constraints and belts.
+
+A bearing of either kind may sit in a :class:`Housing` (a mass on its own springs to
+ground): ``LinearBearing(..., housing=Housing(...))``, ``BallBearingSupport(...,
+housing=...)``. That one object is what every analysis reads: the assembly of the linear
+model (two more DOFs), the static solution with the ball bearings' nonlinear contacts
+(:func:`rotorlab.linear.linearise_ball_bearings`) and the time simulation
+(:func:`rotorlab.sim.simulate_rotor`, :func:`rotorlab.sim.simulate_bearing`).
 
 Every support that adds stiffness implements ``_stamp(asm)`` on the assembler of
-:mod:`rotorlab.rotor.model`; the ball-bearing support (linearised from the bearing model,
-rotorlab.bearing) plugs into the same slot.
+:mod:`rotorlab.rotor.model`, returning the global DOFs of its housing (or None).
 """
 
 from __future__ import annotations
@@ -21,11 +27,155 @@ JOINTS = ("cylindrical", "spherical")
 
 
 @dataclass(frozen=True)
+class Housing:
+    """A bearing housing (pedestal): a mass on its own springs to ground.
+
+    It carries the outer ring of the bearing that names it as its ``housing`` and adds two
+    DOFs to the rotor (the housing's u_x, u_y); its weight rests on its springs.
+    :meth:`with_damping_ratio` gives damping as a fraction of critical.
+
+    Parameters
+    ----------
+    mass : float
+        Mass, kg, in [1e-21, 1e9].
+    kxx : float
+        Stiffness to ground in x, N/m, in [1e-15, 1e15] (> 0).
+    kyy : float or None
+        Stiffness to ground in y, N/m, in [1e-15, 1e15]; None (default) takes ``kxx``.
+    cxx : float
+        Damping to ground in x, N·s/m, 0 or in [1e-15, 1e15]; default 0.
+    cyy : float or None
+        Damping to ground in y, N·s/m, 0 or in [1e-15, 1e15]; None (default) takes ``cxx``.
+    name : str
+        Label (default ""); the DOFs are labelled with it.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
+    """
+
+    mass: float
+    kxx: float
+    kyy: float | None = None
+    cxx: float = 0.0
+    cyy: float | None = None
+    name: str = ""
+
+    def __post_init__(self):
+        v.bounded("mass", self.mass, v.MAX_MASS, "kg", kind="positive")
+        top = v.MAX_COEFFICIENT
+        v.bounded("kxx", self.kxx, top, "N/m", kind="positive")
+        if self.kyy is None:
+            object.__setattr__(self, "kyy", float(self.kxx))
+        v.bounded("kyy", self.kyy, top, "N/m", kind="positive")
+        v.bounded("cxx", self.cxx, top, "N·s/m")
+        if self.cyy is None:
+            object.__setattr__(self, "cyy", float(self.cxx))
+        v.bounded("cyy", self.cyy, top, "N·s/m")
+        if not isinstance(self.name, str):
+            raise TypeError(f"name must be a string, got {type(self.name).__name__}")
+
+    @classmethod
+    def with_damping_ratio(cls, mass: float, kxx: float, kyy: float | None = None,
+                           ratio: float = 0.02, name: str = "") -> Housing:
+        """A housing whose damping in each direction is a fraction of critical.
+
+        c = 2 ζ √(k m) for its mass on that spring.
+
+        Parameters
+        ----------
+        mass : float
+            Mass, kg, > 0 (and within the range of :class:`Housing`).
+        kxx : float
+            Stiffness in x, N/m, > 0.
+        kyy : float, optional
+            Stiffness in y, N/m, > 0; default ``kxx``.
+        ratio : float, optional
+            Damping ratio ζ, dimensionless, in [0, 1]; default 0.02.
+        name : str, optional
+            Label (default "").
+
+        Returns
+        -------
+        Housing
+            The housing with cxx, cyy set.
+
+        Raises
+        ------
+        TypeError, ValueError
+            If an argument has the wrong type or lies outside its range.
+        """
+        ratio = v.in_range("ratio", v.non_negative("ratio", ratio), 0.0, 1.0)
+        kyy = kxx if kyy is None else kyy
+        mass = v.positive("mass", mass, "kg")
+        kx, ky = v.positive("kxx", kxx, "N/m"), v.positive("kyy", kyy, "N/m")
+        return cls(mass, kx, ky, 2 * ratio * math.sqrt(kx * mass),
+                   2 * ratio * math.sqrt(ky * mass), name)
+
+    @property
+    def stiffness(self) -> np.ndarray:
+        """2×2 stiffness to ground, N/m."""
+        return np.diag([self.kxx, self.kyy])
+
+    @property
+    def damping(self) -> np.ndarray:
+        """2×2 damping to ground, N·s/m."""
+        return np.diag([self.cxx, self.cyy])
+
+    def _stamp(self, asm, label: str) -> np.ndarray:
+        """Add the housing's two DOFs, mass and springs to ground; their global indices."""
+        h = asm.add_dofs(2, f"housing {self.name or label}")
+        asm.mass(h, self.mass * np.eye(2))
+        asm.spring(h, None, self.stiffness, self.damping)
+        return h
+
+
+def _check_housing(housing) -> None:
+    if housing is not None and not isinstance(housing, Housing):
+        raise TypeError(f"housing must be a rotorlab.Housing or None, got "
+                        f"{type(housing).__name__} {housing!r:.80}")
+
+
+@dataclass(frozen=True)
 class LinearBearing:
-    """Linear bearing at shaft node ``node`` with stiffness (N/m) and damping (N·s/m)
-    coefficients: force on the shaft f = −[k] u − [c] u̇ on (u_x, u_y). ``tilt_stiffness``
-    (N·m/rad) and ``tilt_damping`` (N·m·s/rad) act on both rotations φ_x, φ_y: the "bushing"
-    with which the thesis lets a deep-groove bearing tilt a little."""
+    """Linear bearing at a shaft node with stiffness and damping coefficients.
+
+    Force on the shaft f = −[k] u − [c] u̇ on (u_x, u_y). ``tilt_stiffness`` and
+    ``tilt_damping`` act on both rotations φ_x, φ_y: the "bushing" with which the thesis lets
+    a deep-groove bearing tilt a little. With a ``housing`` the bearing links the shaft to the
+    housing instead of to ground (the tilt bushing stays grounded).
+
+    Parameters
+    ----------
+    node : int
+        Shaft node, ≥ 0 (the :class:`~rotorlab.rotor.model.Rotor` checks that it exists).
+    kxx : float
+        Direct stiffness in x, N/m, 0 or in [1e-15, 1e15].
+    kyy : float or None
+        Direct stiffness in y, N/m, 0 or in [1e-15, 1e15]; None (default) takes ``kxx``.
+    kxy, kyx : float
+        Cross-coupled stiffnesses, N/m, signed, at most 1e15 in magnitude; default 0.
+    cxx : float
+        Direct damping in x, N·s/m, 0 or in [1e-15, 1e15]; default 0.
+    cyy : float or None
+        Direct damping in y, N·s/m, 0 or in [1e-15, 1e15]; None (default) takes ``cxx``.
+    cxy, cyx : float
+        Cross-coupled damping, N·s/m, signed, at most 1e15 in magnitude; default 0.
+    tilt_stiffness : float
+        Tilt stiffness on φ_x and φ_y, N·m/rad, 0 or in [1e-15, 1e15]; default 0.
+    tilt_damping : float
+        Tilt damping on φ_x and φ_y, N·m·s/rad, 0 or in [1e-15, 1e15]; default 0.
+    name : str
+        Label (default "").
+    housing : Housing or None
+        The housing the bearing sits in (default None: to ground).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
+    """
 
     node: int
     kxx: float
@@ -39,9 +189,11 @@ class LinearBearing:
     tilt_stiffness: float = 0.0
     tilt_damping: float = 0.0
     name: str = ""
+    housing: Housing | None = None
 
     def __post_init__(self):
         v.integer("node", self.node, 0, None)
+        _check_housing(self.housing)
         top = v.MAX_COEFFICIENT
         v.bounded("kxx", self.kxx, top, "N/m")
         if self.kyy is None:
@@ -60,30 +212,45 @@ class LinearBearing:
 
     @property
     def stiffness(self) -> np.ndarray:
-        """2×2 translational stiffness [[kxx, kxy], [kyx, kyy]] in N/m."""
+        """2×2 translational stiffness [[kxx, kxy], [kyx, kyy]], N/m."""
         return np.array([[self.kxx, self.kxy], [self.kyx, self.kyy]], dtype=float)
 
     @property
     def damping(self) -> np.ndarray:
-        """2×2 translational damping in N·s/m."""
+        """2×2 translational damping [[cxx, cxy], [cyx, cyy]], N·s/m."""
         return np.array([[self.cxx, self.cxy], [self.cyx, self.cyy]], dtype=float)
 
-    def _stamp(self, asm, ground=None):
-        """Add this bearing between the shaft node and ``ground`` (None: the fixed ground;
-        else the two global DOF indices of a housing)."""
+    def _stamp(self, asm):
+        """Add this bearing between the shaft node and the ground or its housing; returns
+        the housing's two global DOF indices (None without a housing)."""
         shaft = asm.node_dofs(self.node)
-        trans = shaft[:2]
-        asm.spring(trans, ground, self.stiffness, self.damping)
+        housing = None if self.housing is None else self.housing._stamp(asm, str(self.node))
+        asm.spring(shaft[:2], housing, self.stiffness, self.damping)
         if self.tilt_stiffness or self.tilt_damping:
             eye = np.eye(2)
             asm.spring(shaft[2:], None, self.tilt_stiffness * eye, self.tilt_damping * eye)
+        return housing
 
 
 @dataclass(frozen=True)
 class Joint:
-    """An ideal joint at ``node``, imposed as an exact constraint (the DOFs are removed):
-    "cylindrical" fixes translations and tilts, "spherical" fixes translations and leaves
-    the tilts free."""
+    """An ideal joint at a shaft node, imposed as an exact constraint (the DOFs are removed).
+
+    Parameters
+    ----------
+    kind : {"cylindrical", "spherical"}
+        "cylindrical" fixes translations and tilts, "spherical" fixes translations and leaves
+        the tilts free.
+    node : int
+        Shaft node, ≥ 0 (default 0).
+    name : str
+        Label (default "").
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``kind`` is unknown or ``node`` is not an integer ≥ 0.
+    """
 
     kind: str
     node: int = 0
@@ -94,49 +261,44 @@ class Joint:
         v.integer("node", self.node, 0, None)
 
     def fixed_local_dofs(self) -> tuple[int, ...]:
-        """Which of the node's (u_x, u_y, φ_x, φ_y) are fixed."""
+        """Which of the node's DOFs are fixed.
+
+        Returns
+        -------
+        tuple of int
+            Indices into the node's (u_x, u_y, φ_x, φ_y): (0, 1, 2, 3) for "cylindrical",
+            (0, 1) for "spherical".
+        """
         return (0, 1, 2, 3) if self.kind == "cylindrical" else (0, 1)
 
 
 @dataclass(frozen=True)
-class Housing:
-    """A bearing housing: ``mass`` (kg) on its own stiffness and damping to ground
-    (``kxx``, ``kyy`` in N/m; ``cxx``, ``cyy`` in N·s/m), carrying the shaft through
-    ``bearing``. Adds two DOFs (housing u_x, u_y)."""
-
-    bearing: LinearBearing
-    mass: float
-    kxx: float
-    kyy: float
-    cxx: float = 0.0
-    cyy: float = 0.0
-    name: str = ""
-
-    def __post_init__(self):
-        if not isinstance(self.bearing, LinearBearing):
-            raise TypeError("bearing must be a LinearBearing (the link between shaft and housing)")
-        v.bounded("mass", self.mass, v.MAX_MASS, "kg", kind="positive")
-        for name, unit in (("kxx", "N/m"), ("kyy", "N/m"), ("cxx", "N·s/m"), ("cyy", "N·s/m")):
-            v.bounded(name, getattr(self, name), v.MAX_COEFFICIENT, unit)
-
-    @property
-    def node(self) -> int:
-        return self.bearing.node
-
-    def _stamp(self, asm):
-        h = asm.add_dofs(2, f"housing {self.name or self.node}")
-        asm.mass(h, self.mass * np.eye(2))
-        self.bearing._stamp(asm, ground=h)
-        asm.spring(h, None, np.diag([self.kxx, self.kyy]), np.diag([self.cxx, self.cyy]))
-        return h
-
-
-@dataclass(frozen=True)
 class Belt:
-    """A belt modelled as a spring of ``stiffness`` (N/m) and ``damping`` (N·s/m) acting at
-    shaft ``node`` along the direction ``angle`` (rad from +x; π/2 = vertical), and the
-    constant ``pull`` (N) of its tension on the shaft, towards the driving pulley, which
-    lies along −(cos angle, sin angle): with the default vertical belt, below the shaft."""
+    """A belt: a spring and damper along one direction and the constant pull of its tension.
+
+    The pull acts on the shaft towards the driving pulley, which lies along
+    −(cos angle, sin angle): with the default vertical belt, below the shaft.
+
+    Parameters
+    ----------
+    node : int
+        Shaft node, ≥ 0.
+    stiffness : float
+        Belt stiffness along ``angle``, N/m, 0 or in [1e-15, 1e15].
+    angle : float
+        Direction of the belt, rad from +x (π/2 = vertical, the default); any finite value.
+    damping : float
+        Damping along ``angle``, N·s/m, 0 or in [1e-15, 1e15]; default 0.
+    name : str
+        Label (default "").
+    pull : float
+        Constant pull of the belt's tension on the shaft, N, 0 or in [1e-15, 1e15]; default 0.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
+    """
 
     node: int
     stiffness: float
@@ -165,14 +327,40 @@ class Belt:
 
 @dataclass(frozen=True)
 class BallBearingSupport:
-    """A ball bearing at shaft ``node``, linearised about its static operating point: the
-    radial stiffness is the cage-averaged tangent stiffness of ``bearing`` (rotorlab.bearing)
-    under ``load`` = (F_x, F_y) N, the load the shaft puts on the bearing (−y for weight).
+    """A ball bearing at a shaft node, linearised about its static operating point.
 
-    ``tilt_stiffness`` (N·m/rad) is the thesis's "bushing" that lets a deep-groove bearing
-    tilt a little; ``damping``/``tilt_damping`` act in both directions. Leave ``load`` None
-    and call :func:`rotorlab.linear.linearise_ball_bearings` to take the loads from the
-    rotor's static solution (gravity, belt pull), iterated to consistency."""
+    The radial stiffness is the cage-averaged tangent stiffness of ``bearing``
+    (:mod:`rotorlab.bearing`) under ``load``. Leave ``load`` None and call
+    :func:`rotorlab.linear.linearise_ball_bearings` to take the loads from the rotor's static
+    solution (gravity, belt pull), iterated to consistency.
+
+    Parameters
+    ----------
+    node : int
+        Shaft node, ≥ 0.
+    bearing : BallBearing
+        The bearing.
+    load : (float, float) or None
+        (F_x, F_y), N, finite: the load the shaft puts on the bearing (−y for weight); stored
+        as a tuple of floats. Default None (not yet known).
+    tilt_stiffness : float
+        N·m/rad, 0 or in [1e-15, 1e15]: the thesis's "bushing" that lets a deep-groove bearing
+        tilt a little; default 0.
+    damping : float
+        N·s/m, 0 or in [1e-15, 1e15], in both directions; default 0.
+    tilt_damping : float
+        N·m·s/rad, 0 or in [1e-15, 1e15], on both tilts; default 0.
+    name : str
+        Label (default "").
+    housing : Housing or None
+        The :class:`Housing` its outer ring sits in (None, the default: the outer ring is
+        fixed to ground).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
+    """
 
     node: int
     bearing: BallBearing
@@ -181,9 +369,11 @@ class BallBearingSupport:
     damping: float = 0.0
     tilt_damping: float = 0.0
     name: str = ""
+    housing: Housing | None = None
 
     def __post_init__(self):
         v.integer("node", self.node, 0, None)
+        _check_housing(self.housing)
         if not isinstance(self.bearing, BallBearing):
             raise TypeError(f"bearing must be a BallBearing, got {type(self.bearing).__name__}")
         if self.load is not None:
@@ -195,8 +385,12 @@ class BallBearingSupport:
 
     @property
     def stiffness(self) -> np.ndarray:
-        """2×2 cage-averaged tangent stiffness at ``load``, N/m (zero for an unloaded bearing
-    with clearance: its journal floats)."""
+        """2×2 cage-averaged tangent stiffness at ``load``, N/m.
+
+        Averaged over 8 cage angles; zero for an unloaded bearing with clearance (its journal
+        floats). Raises ValueError when ``load`` is None, and when no ball touches at a zero load
+        without clearance (see :func:`~rotorlab.bearing.stiffness.bearing_stiffness`).
+        """
         if self.load is None:
             raise ValueError(
                 f"BallBearingSupport at node {self.node} has no operating load: pass "
@@ -213,11 +407,24 @@ class BallBearingSupport:
                                  cage_averaged=True, n_angles=8).radial
 
     def as_linear(self) -> LinearBearing:
-        """The equivalent LinearBearing at this operating point."""
+        """The equivalent LinearBearing at this operating point.
+
+        Returns
+        -------
+        LinearBearing
+            :attr:`stiffness` (N/m), ``damping`` in both directions (N·s/m), the tilt bushing
+            and the housing of this support.
+
+        Raises
+        ------
+        ValueError
+            If ``load`` is None, or the bearing has no stiffness at it (see :attr:`stiffness`).
+        """
         k = self.stiffness
         return LinearBearing(self.node, k[0, 0], k[1, 1], k[0, 1], k[1, 0], self.damping,
                              self.damping, tilt_stiffness=self.tilt_stiffness,
-                             tilt_damping=self.tilt_damping, name=self.name)
+                             tilt_damping=self.tilt_damping, name=self.name,
+                             housing=self.housing)
 
     def _stamp(self, asm):
-        self.as_linear()._stamp(asm)
+        return self.as_linear()._stamp(asm)

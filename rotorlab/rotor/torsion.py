@@ -19,7 +19,26 @@ from .model import Rotor
 
 @dataclass(frozen=True)
 class TorsionalModel:
-    """``rotor`` plus ``inertias`` {node: kg·m²} and ``springs`` {node: N·m/rad}."""
+    """The torsional model of a rotor (module notes).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor: its shaft elements and disc polar inertias.
+    inertias : dict or sequence of (int, float)
+        Extra polar inertias {node: kg·m²} (a pulley not modelled as a disc, a coupling), each
+        ≥ 0, at nodes in [0, n_nodes − 1]; stored as a tuple of (node, inertia) pairs.
+    springs : dict or sequence of (int, float)
+        Torsional springs to ground {node: N·m/rad}, each ≥ 0, at nodes in [0, n_nodes − 1];
+        stored as a tuple of (node, stiffness) pairs.
+
+    Raises
+    ------
+    TypeError
+        If ``rotor`` is not a :class:`~rotorlab.rotor.model.Rotor` or a node not an integer.
+    ValueError
+        If a node does not exist or an amount is negative.
+    """
 
     rotor: Rotor
     inertias: tuple = ()
@@ -37,7 +56,15 @@ class TorsionalModel:
             object.__setattr__(self, attr, items)
 
     def matrices(self):
-        """(J, K) torsional inertia and stiffness matrices, (n_nodes, n_nodes)."""
+        """Torsional inertia and stiffness matrices, one twist DOF (rad) per shaft node.
+
+        Returns
+        -------
+        J : ndarray
+            (n_nodes, n_nodes) inertia matrix, kg·m².
+        K : ndarray
+            (n_nodes, n_nodes) stiffness matrix, N·m/rad.
+        """
         n = self.rotor.n_nodes
         J = np.zeros((n, n))
         K = np.zeros((n, n))

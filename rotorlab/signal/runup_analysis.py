@@ -12,7 +12,7 @@ does both on one record and keeps the numbers, never the figures
 
 The natural frequencies come in from the caller as a :class:`rotorlab.CampbellResult` of
 the linear model (the signal layer does not build rotors), e.g.
-``rl.campbell(rl.examples.thesis_rig("improved")[0], speeds, n_modes=6)``.
+``rl.campbell(rl.rig.thesis_rig("improved")[0], speeds, n_modes=6)``.
 """
 
 from __future__ import annotations
@@ -155,7 +155,8 @@ def _record(sim):
                          f"sampled like the accelerations, shape ({n},)")
     if not np.any(acc):
         raise ValueError("sim.housing_acceleration is all zeros: the simulation had no "
-                         "housings (pass housings= to simulate_rotor)")
+                         "housings (give the ball bearings one: BallBearingSupport(..., "
+                         "housing=rotorlab.Housing(...)))")
     return acc, theta, speed, fs
 
 

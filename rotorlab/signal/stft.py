@@ -20,13 +20,13 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.signal as sps
 
 from .. import _validate as v
 from ..units import to_rpm
 from .spectrum import (
     DB_FLOOR,
     _window_name,
-    amplitude_scale,
     check_fs,
     check_nperseg,
     check_signal,
@@ -232,6 +232,11 @@ def _segment_speeds(speed, times: np.ndarray, centres: np.ndarray, n: int) -> np
     return values
 
 
+def _remove_mean(segment: np.ndarray) -> np.ndarray:
+    """``segment`` less its mean along the last (time) axis."""
+    return segment - segment.mean(axis=-1, keepdims=True)
+
+
 def stft_campbell(x, fs, speed, *, nperseg, noverlap=None, window="hann",
                   max_frequency=None, detrend=True) -> STFTCampbell:
     """Short-time amplitude spectra of ``x`` against time and shaft speed.
@@ -265,6 +270,17 @@ def stft_campbell(x, fs, speed, *, nperseg, noverlap=None, window="hann",
         bin reads A. Segments lie wholly inside the record (no padding): n_seg =
         1 + (n_t − nperseg) // (nperseg − noverlap). A segment's time is the centroid of
         its window (nperseg/2 samples after its start for the periodic Hann window).
+
+    Notes
+    -----
+    The spectra come from :class:`scipy.signal.ShortTimeFFT`: "magnitude" scaling (the
+    window divided by Σw) and the one-sided bins doubled except DC and Nyquist
+    ("onesided2X"). That is the 0-peak scaling of :func:`rotorlab.signal.spectrum`. By
+    default, ShortTimeFFT centres slice p on sample p·hop and also returns the slices that
+    stick out of the record, zero-padded. A steady line would read low in those. Here the
+    slices are shifted by ``k_offset = nperseg // 2`` and only slices 0 … n_seg − 1 are
+    kept, so segment p covers samples p·hop … p·hop + nperseg − 1, with hop =
+    nperseg − noverlap.
     """
     fs = check_fs(fs)
     x = check_signal(x)
@@ -278,21 +294,27 @@ def stft_campbell(x, fs, speed, *, nperseg, noverlap=None, window="hann",
     f_top = fs / 2.0 if max_frequency is None else v.in_range(
         "max_frequency", max_frequency, 0.0, fs / 2.0, "Hz", low_open=True)
     step = nperseg - noverlap
-    segments = np.lib.stride_tricks.sliding_window_view(x, nperseg, axis=-1)[..., ::step, :]
-    if detrend:
-        segments = segments - segments.mean(axis=-1, keepdims=True)
-    coefficients = np.fft.rfft(segments * w, axis=-1)  # (..., n_seg, n_f)
-    amplitude = np.abs(coefficients) * amplitude_scale(nperseg, float(w.sum()))
-    freqs = np.fft.rfftfreq(nperseg, d=1.0 / fs)
+    n_seg = 1 + (n - nperseg) // step
+    # 0-peak amplitude: the window scaled to unit sum ("magnitude") and the one-sided bins
+    # doubled except DC and (nperseg even) Nyquist ("onesided2X"); no phase shift, so each
+    # segment's DFT is referred to its first sample (it does not matter for |X|). A copy of
+    # w: ShortTimeFFT makes the array it is given read-only, and w may be the caller's.
+    sft = sps.ShortTimeFFT(w.copy(), step, fs, fft_mode="onesided2X", scale_to="magnitude",
+                           phase_shift=None)
+    # ShortTimeFFT centres slice p on sample p·hop and pads the slices that stick out of the
+    # record; k_offset = nperseg // 2 and slices 0 … n_seg − 1 put slice p on the samples
+    # p·hop … p·hop + nperseg − 1: every segment wholly inside the record, none padded
+    coefficients = sft.stft_detrend(x, _remove_mean if detrend else None, p0=0, p1=n_seg,
+                                    k_offset=sft.m_num_mid)  # (..., n_f, n_seg)
+    freqs = sft.f
     keep = freqs <= f_top
-    centres = np.arange(segments.shape[-2]) * step + float(np.dot(np.arange(nperseg), w)
-                                                           / w.sum())
+    centres = np.arange(n_seg) * step + float(np.dot(np.arange(nperseg), w) / w.sum())
     times = centres / fs
     return STFTCampbell(
         frequencies_hz=freqs[keep],
         times=times,
         speeds=_segment_speeds(speed, times, centres, n),
-        amplitude=np.swapaxes(amplitude[..., keep], -1, -2).copy(),
+        amplitude=np.abs(coefficients[..., keep, :]),
         fs=fs,
         nperseg=nperseg,
         noverlap=noverlap,

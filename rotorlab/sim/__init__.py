@@ -1,4 +1,6 @@
-"""Nonlinear time simulation (numba kernels in ``_kernels.py``)."""
+"""Nonlinear time simulation. The numba kernels: ``_contact.py`` (the ball contacts and
+housing), ``_bearing_kernel.py``, ``_rotor_kernel.py`` and ``_integrate.py`` (what they
+share); ``_params.py`` the named structures they take, ``pack.py`` what builds them."""
 
 from .bearing_sim import (
     DEFAULT_CONTACT_DAMPING,
@@ -7,7 +9,6 @@ from .bearing_sim import (
     simulate_bearing,
 )
 from .defects import Spall, Waviness
-from .pack import HousingModel
 from .profiles import SpeedProfile, constant, runup
 from .rotor_sim import (
     MotorExcitation,
@@ -21,7 +22,6 @@ __all__ = [
     "DEFAULT_CONTACT_DAMPING",
     "THESIS_CONTACT_DAMPING",
     "BearingSimulation",
-    "HousingModel",
     "MotorExcitation",
     "ReducedRotor",
     "RotorSimulation",

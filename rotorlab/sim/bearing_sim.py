@@ -1,6 +1,7 @@
 """Nonlinear time simulation of a ball bearing: a journal (inner ring) on Z Hertzian ball
 contacts with clearance, optional housing, constant load, unbalance, defects and waviness.
-The physics is in :mod:`rotorlab.sim._kernels`; this module validates, packs and wraps."""
+The physics is in :mod:`rotorlab.sim._bearing_kernel` (with the contact law of
+:mod:`rotorlab.sim._contact`); this module validates, packs and wraps."""
 
 from __future__ import annotations
 
@@ -17,9 +18,17 @@ from ..bearing.geometry import BallBearing
 from ..bearing.kinematics import BearingFrequencies, bearing_frequencies
 from ..bearing.load import load_distribution
 from ..bearing.stiffness import bearing_stiffness
-from . import _kernels as kern
+from ..rotor.supports import Housing
+from . import _bearing_kernel as kern
 from .defects import Spall, Waviness
-from .pack import HousingModel, pack_defects, pack_params, pack_waviness
+from .pack import (
+    is_perfect,
+    pack_bearing,
+    pack_housing,
+    pack_journal,
+    pack_motion,
+    pack_profile,
+)
 from .profiles import SpeedProfile, constant
 
 METHODS = ("rk4", "dopri5")
@@ -113,7 +122,7 @@ def simulate_bearing(
     journal_damping: float = 0.0,
     journal_stiffness: float = 0.0,
     contact_damping: float = DEFAULT_CONTACT_DAMPING,
-    housing: HousingModel | None = None,
+    housing: Housing | None = None,
     slip: float = 0.0,
     method: str = "rk4",
     substeps: int | None = None,
@@ -133,7 +142,10 @@ def simulate_bearing(
     unbalance : mass × radius (kg·m) turning with the shaft.
     contact_damping : N·s/m per loaded contact (default 200; the thesis used 100 N·s/mm,
     ``THESIS_CONTACT_DAMPING``, with the much heavier rotor of its rig).
-    slip : fraction by which the cage lags its no-slip speed (0 … 0.1).
+    slip : fraction by which the cage lags its no-slip speed, 0 ≤ slip < 0.5 (measured cage
+    slip in loaded ball bearings is a few per cent).
+    housing : the :class:`rotorlab.Housing` the outer ring sits in (its mass on its springs),
+    or None (outer ring fixed).
     method : "rk4" (fixed step, ``substeps`` per sample, chosen from the contact stiffness
     and damping when None) or "dopri5" (adaptive, ``rtol``, ``atol`` in m).
     max_frequency, resolution : Hz you intend to analyse; they are checked against fs/2 and
@@ -165,7 +177,7 @@ def simulate_bearing(
     defects = v.items_of("defects", defects, Spall)
     waviness = v.items_of("waviness", waviness, Waviness)
     if housing is not None:
-        v.instance("housing", housing, HousingModel, "rotorlab.sim.HousingModel")
+        v.instance("housing", housing, Housing, "rotorlab.Housing")
     if max_frequency is not None and fs < 2.0 * v.positive("max_frequency", max_frequency, "Hz"):
         raise ValueError(f"fs={fs:.6g} Hz is below twice max_frequency={max_frequency:.6g} Hz "
                          "(Nyquist): raise fs or lower max_frequency")
@@ -182,14 +194,14 @@ def simulate_bearing(
     # states, accelerations and ball forces, time last: refuse a record they would not fit in
     v.allocation("duration", duration, n_t * (13 + bearing.n_balls))
     force = load * np.array([math.cos(theta), math.sin(theta)])
-    p = pack_params(bearing, journal_mass=journal_mass, journal_damping=journal_damping,
-                    journal_stiffness=journal_stiffness, contact_damping=contact_damping,
-                    load=force, unbalance=unbalance, unbalance_phase=unbalance_phase,
-                    slip=slip, housing=housing, cage_angle=cage_angle)
-    dfx = pack_defects(bearing, defects)
-    wav = pack_waviness(waviness)
-    if dfx.shape[0] == 0 and wav.shape[0] == 0:
-        dfx = wav = None  # perfect races: the kernels compile without the profile code
+    journal = pack_journal(mass=journal_mass, damping=journal_damping,
+                           stiffness=journal_stiffness, load=force, unbalance=unbalance,
+                           unbalance_phase=unbalance_phase)
+    params = pack_bearing(bearing, contact_damping=contact_damping, slip=slip,
+                          cage_angle=cage_angle, housing=pack_housing(housing))
+    race_profile = pack_profile(bearing, defects, waviness)
+    if is_perfect(race_profile):
+        race_profile = None  # perfect races: the kernels compile without the profile code
     s0 = _static_start(bearing, load, theta, cage_angle, force, housing)
     s0[2:4] = velocity0
     if load == 0.0 and unbalance == 0.0 and bearing.clearance > 0.0:
@@ -201,7 +213,7 @@ def simulate_bearing(
     states = np.empty((9, n_t))
     accel = np.empty((4, n_t))
     forces = np.empty((bearing.n_balls, n_t))
-    tp, wp = profile.times, profile.speeds
+    motion = pack_motion(profile)
     stats = {}
     start = time.perf_counter()
     if method == "rk4":
@@ -211,7 +223,12 @@ def simulate_bearing(
         else:
             n_sub = v.integer("substeps", substeps, 1, MAX_SUBSTEPS)
         check_steps(n_sub, n_t, fs_out)
-        kern.integrate_rk4(s0, t_out, n_sub, p, tp, wp, dfx, wav, states, accel, forces)
+        # the balls' profile offsets at the middle and the end of a step (scratch), or
+        # None for perfect races: the kernel then compiles without the profile code
+        offsets = ((None, None) if race_profile is None
+                   else (np.empty(bearing.n_balls), np.empty(bearing.n_balls)))
+        kern.integrate_rk4(s0, t_out, n_sub, journal, params, race_profile, motion, *offsets,
+                           states, accel, forces)
         stats = {"substeps": n_sub, "steps": (n_t - 1) * n_sub}
     else:
         atol_vec = np.full(9, v.positive("atol", atol, "m"))
@@ -219,7 +236,8 @@ def simulate_bearing(
         atol_vec[6:8] *= 1e4
         counters = np.zeros(3)
         code = kern.integrate_dopri5(s0, t_out, v.positive("rtol", rtol), atol_vec, 1e-14,
-                                     p, tp, wp, dfx, wav, states, accel, forces, counters)
+                                     journal, params, race_profile, motion, states, accel,
+                                     forces, counters)
         if code != 0:
             raise ValueError(f"dopri5: the step size fell below 1e-14 s at rtol={rtol:g}, "
                              f"atol={atol:g} m; the controller cannot meet that tolerance")
@@ -247,7 +265,7 @@ def simulate_bearing(
         housing_acceleration=accel[2:4] if with_housing else None,
         ball_forces=forces,
         shaft_angle=states[8],
-        cage_angle=cage_angle + p[kern.P_KCAGE] * states[8],
+        cage_angle=cage_angle + params.cage_ratio * states[8],
         fs=fs,
         frequencies=bearing_frequencies(bearing, mean_speed, slip=slip),
         method=method,
@@ -262,8 +280,8 @@ def _static_start(bearing, load, theta, cage_angle, force, housing):
         ld = load_distribution(bearing, load, load_angle=theta, cage_angle=cage_angle)
         s0[0:2] = ld.displacement[:2]
     if housing is not None:
-        s0[4] = force[0] / housing.kx
-        s0[5] = force[1] / housing.ky
+        s0[4] = force[0] / housing.kxx
+        s0[5] = force[1] / housing.kyy
         s0[0:2] += s0[4:6]
     return s0
 
@@ -284,7 +302,8 @@ def _auto_substeps(bearing, load, mass, contact_damping, fs, housing, journal_da
     rate = math.sqrt((k + journal_stiffness) / mass)
     damping_rate = (0.5 * bearing.n_balls * contact_damping + journal_damping) / mass
     if housing is not None:
-        rate = max(rate, math.sqrt(k / housing.mass), math.sqrt(housing.ky / housing.mass))
+        rate = max(rate, math.sqrt(k / housing.mass),
+                   math.sqrt(max(housing.kxx, housing.kyy) / housing.mass))
         damping_rate = max(damping_rate, 0.5 * bearing.n_balls * contact_damping / housing.mass)
     need = max(rate, damping_rate) / (0.3 * fs)
     return max(1, math.ceil(need)) if need <= MAX_SUBSTEPS else MAX_SUBSTEPS + 1

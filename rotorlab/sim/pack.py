@@ -1,82 +1,99 @@
-"""Packing models into the plain arrays the kernels take (once per simulation)."""
+"""Packing models into the named structures the kernels take (once per simulation).
+
+numba compiles a kernel for the types of its structures' fields, so every field is given
+the type :mod:`rotorlab.sim._params` declares: floats as ``float``, flags as ``bool``,
+arrays as contiguous float64 (int64 for place codes). A field packed as an int would
+compile the kernels again.
+"""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
-from .. import _validate as v
 from ..bearing.geometry import BallBearing
 from ..bearing.hertz import ball_stiffness
-from . import _kernels as kern
+from ..rotor.supports import Housing
+from ._params import (
+    BALL,
+    INNER_RACE,
+    OUTER_RACE,
+    BearingParams,
+    HousingParams,
+    Journal,
+    OrderForces,
+    RaceProfile,
+    RotorMatrices,
+    ShaftMotion,
+)
 from .defects import Spall, Waviness
+from .profiles import SpeedProfile
 
-_PLACE_CODE = {"outer": 0.0, "inner": 1.0, "ball": 2.0}
+_PLACE_CODE = {"outer": OUTER_RACE, "inner": INNER_RACE, "ball": BALL}
 
-
-@dataclass(frozen=True)
-class HousingModel:
-    """A bearing housing (pedestal) under the outer ring: ``mass`` (kg) on ``kx``, ``ky``
-    (N/m) and ``cx``, ``cy`` (N·s/m) to ground."""
-
-    mass: float
-    kx: float
-    ky: float
-    cx: float = 0.0
-    cy: float = 0.0
-
-    def __post_init__(self):
-        v.positive("mass", self.mass, "kg")
-        v.positive("kx", self.kx, "N/m")
-        v.positive("ky", self.ky, "N/m")
-        v.non_negative("cx", self.cx, "N·s/m")
-        v.non_negative("cy", self.cy, "N·s/m")
+#: the outer ring fixed: no housing
+NO_HOUSING = HousingParams(False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
-def pack_params(bearing: BallBearing, *, journal_mass: float, journal_damping: float,
-                journal_stiffness: float, contact_damping: float, load: np.ndarray,
-                unbalance: float, unbalance_phase: float, slip: float,
-                housing: HousingModel | None, cage_angle: float) -> np.ndarray:
-    """The parameter vector ``p`` of :mod:`rotorlab.sim._kernels`."""
+def pack_housing(housing: Housing | None, load=(0.0, 0.0)) -> HousingParams:
+    """The housing an outer ring sits in (None: fixed), with a constant ``load`` (N, x and
+    y) on it."""
+    if housing is None:
+        return NO_HOUSING
+    return HousingParams(True, float(housing.mass), float(housing.kxx), float(housing.kyy),
+                         float(housing.cxx), float(housing.cyy), float(load[0]),
+                         float(load[1]))
+
+
+def pack_bearing(bearing: BallBearing, *, contact_damping: float, slip: float,
+                 cage_angle: float, housing: HousingParams) -> BearingParams:
+    """The :class:`BearingParams` of ``bearing`` (outer ring fixed or in ``housing``), its
+    cage lagging by the fraction ``slip`` and at ``cage_angle`` (rad) at θ = 0."""
     gamma = bearing.diameter_ratio
     z = bearing.n_balls
-    p = np.zeros(kern.N_PARAMS + 2 * z)
-    p[kern.P_Z] = bearing.n_balls
-    p[kern.P_GAP] = 0.5 * bearing.clearance
-    p[kern.P_K] = ball_stiffness(bearing)
-    p[kern.P_CD] = contact_damping
-    p[kern.P_M] = journal_mass
-    p[kern.P_C] = journal_damping
-    p[kern.P_KS] = journal_stiffness
-    p[kern.P_FX], p[kern.P_FY] = load
-    p[kern.P_ME] = unbalance
-    p[kern.P_UPH] = unbalance_phase
-    # cage and ball-spin angles per shaft angle, outer ring fixed; slip holds the cage back
-    p[kern.P_KCAGE] = 0.5 * (1.0 - gamma) * (1.0 - slip)
-    p[kern.P_KSPIN] = -bearing.pitch_diameter / (2 * bearing.ball_diameter) * (1 - gamma**2) * (
-        1.0 - slip)
-    p[kern.P_RB] = 0.5 * bearing.ball_diameter
-    p[kern.P_RI] = 0.5 * bearing.inner_race_diameter
-    p[kern.P_RO] = 0.5 * bearing.outer_race_diameter
-    if housing is not None:
-        p[kern.P_HAS_H] = 1.0
-        p[kern.P_MH], p[kern.P_KHX], p[kern.P_KHY] = housing.mass, housing.kx, housing.ky
-        p[kern.P_CHX], p[kern.P_CHY] = housing.cx, housing.cy
-    p[kern.P_CAGE0] = cage_angle
     pitch = 2.0 * np.pi * np.arange(z) / z  # each ball's angle ahead of ball 0
-    p[kern.N_PARAMS: kern.N_PARAMS + z] = np.cos(pitch)
-    p[kern.N_PARAMS + z:] = np.sin(pitch)
-    return p
+    return BearingParams(
+        half_clearance=0.5 * float(bearing.clearance),
+        ball_stiffness=float(ball_stiffness(bearing)),
+        contact_damping=float(contact_damping),
+        pitch_cos=np.cos(pitch),
+        pitch_sin=np.sin(pitch),
+        cage_start=float(cage_angle),
+        # cage and ball-spin angles per shaft angle, outer ring fixed; slip holds the cage back
+        cage_ratio=float(0.5 * (1.0 - gamma) * (1.0 - slip)),
+        spin_ratio=float(-bearing.pitch_diameter / (2 * bearing.ball_diameter)
+                         * (1 - gamma**2) * (1.0 - slip)),
+        ball_radius=0.5 * float(bearing.ball_diameter),
+        inner_race_radius=0.5 * float(bearing.inner_race_diameter),
+        outer_race_radius=0.5 * float(bearing.outer_race_diameter),
+        housing=housing,
+    )
 
 
-def pack_defects(bearing: BallBearing, defects) -> np.ndarray:
-    """Spalls as rows [kind, angle, width, depth]; checks each fits its race or ball."""
-    rows = []
+def pack_journal(*, mass: float, damping: float, stiffness: float, load, unbalance: float,
+                 unbalance_phase: float) -> Journal:
+    """The :class:`Journal` of a bearing simulation; ``load`` (N, x and y)."""
+    return Journal(float(mass), float(damping), float(stiffness), float(load[0]),
+                   float(load[1]), float(unbalance), float(unbalance_phase))
+
+
+def pack_motion(profile: SpeedProfile) -> ShaftMotion:
+    """The :class:`ShaftMotion` of a speed profile."""
+    # contiguous float64 whatever the caller gave: another array layout is another compilation
+    return ShaftMotion(np.ascontiguousarray(profile.times, dtype=float),
+                       np.ascontiguousarray(profile.speeds, dtype=float),
+                       profile.breakpoint_angles)
+
+
+def pack_profile(bearing: BallBearing, defects=(), waviness=(), *,
+                 name: str = "defects") -> RaceProfile:
+    """The :class:`RaceProfile` of ``bearing`` with its spalls ``defects`` and its
+    ``waviness``; checks each spall fits its race or ball (errors name ``name``)."""
+    spalls = []
     for i, d in enumerate(defects):
         if not isinstance(d, Spall):
-            raise TypeError(f"defects[{i}] must be a Spall, got {type(d).__name__}")
+            raise TypeError(f"{name}[{i}] must be a Spall, got {type(d).__name__}")
         circumference = 2 * math.pi * {
             "outer": 0.5 * bearing.outer_race_diameter,
             "inner": 0.5 * bearing.inner_race_diameter,
@@ -85,20 +102,60 @@ def pack_defects(bearing: BallBearing, defects) -> np.ndarray:
         limit = circumference if d.place != "ball" else 0.5 * circumference
         if d.width >= limit:
             raise ValueError(
-                f"defects[{i}].width={d.width:.6g} m is wider than the {d.place} "
+                f"{name}[{i}].width={d.width:.6g} m is wider than the {d.place} "
                 f"{'race' if d.place != 'ball' else 'half-circumference'} "
                 f"({limit:.6g} m)"
             )
-        rows.append([_PLACE_CODE[d.place], d.angle, d.width, d.depth])
-    return np.array(rows, dtype=float).reshape(-1, 4)
-
-
-def pack_waviness(waviness) -> np.ndarray:
-    rows = []
+        spalls.append((_PLACE_CODE[d.place], d.angle, d.width, d.depth))
+    waves = []
     for i, w in enumerate(waviness):
         if not isinstance(w, Waviness):
             raise TypeError(f"waviness[{i}] must be a Waviness, got {type(w).__name__}")
-        place = 0.0 if w.place == "outer" else 1.0
-        rows += [[place, n, a, ph] for n, a, ph in zip(w.orders, w.amplitudes, w.phases,
-                                                       strict=True)]
-    return np.array(rows, dtype=float).reshape(-1, 4)
+        waves += [(_PLACE_CODE[w.place], n, a, ph)
+                  for n, a, ph in zip(w.orders, w.amplitudes, w.phases, strict=True)]
+
+    return RaceProfile(_column(spalls, 0, np.int64), _column(spalls, 1), _column(spalls, 2),
+                       _column(spalls, 3), _column(waves, 0, np.int64), _column(waves, 1),
+                       _column(waves, 2), _column(waves, 3))
+
+
+def _column(rows, k: int, dtype=float) -> np.ndarray:
+    """Entry ``k`` of every row as a 1-D array (empty for no rows)."""
+    return np.array([r[k] for r in rows], dtype=dtype)
+
+
+def is_perfect(profile: RaceProfile) -> bool:
+    """True when ``profile`` has neither a spall nor waviness (the kernels then compile
+    without the profile code)."""
+    return profile.spall_place.size == 0 and profile.wave_place.size == 0
+
+
+def pack_rotor(reduced, inverse_mass: np.ndarray, n_bearings: int) -> RotorMatrices:
+    """The :class:`RotorMatrices` of a :class:`~rotorlab.sim.ReducedRotor` whose mass
+    matrix has the inverse ``inverse_mass``, its first 2·``n_bearings`` coordinates at the
+    ball bearings: the products with M⁻¹, formed once."""
+    return RotorMatrices(
+        load_acceleration=inverse_mass @ reduced.gravity,
+        stiffness=inverse_mass @ reduced.K,
+        damping=inverse_mass @ reduced.C,
+        gyroscopic=inverse_mass @ reduced.G,
+        bearing_inverse_mass=np.ascontiguousarray(inverse_mass[:, : 2 * n_bearings]))
+
+
+def pack_order_forces(reduced, inverse_mass: np.ndarray, unbalances, motor) -> OrderForces:
+    """The :class:`OrderForces` on a reduced rotor (M⁻¹ = ``inverse_mass``) of its
+    ``unbalances`` (:class:`~rotorlab.rotor.Unbalance`: order 1, turning) and the ``motor``
+    (a :class:`~rotorlab.sim.MotorExcitation` at its order along the belt, or None)."""
+    rows = [(u.magnitude, u.phase, 1.0, False, 1.0, 0.0, u.node) for u in unbalances]
+    if motor is not None:
+        rows.append((motor.mass_radius, motor.phase, motor.order, True, math.cos(motor.angle),
+                     math.sin(motor.angle), motor.node))
+    n = reduced.K.shape[0]
+    accel_x = np.zeros((len(rows), n))
+    accel_y = np.zeros((len(rows), n))
+    for i, row in enumerate(rows):
+        accel_x[i] = inverse_mass @ reduced.shape(row[-1], "x")
+        accel_y[i] = inverse_mass @ reduced.shape(row[-1], "y")
+    return OrderForces(_column(rows, 0), _column(rows, 1), _column(rows, 2),
+                       _column(rows, 3, bool), _column(rows, 4), _column(rows, 5), accel_x,
+                       accel_y)

@@ -40,10 +40,16 @@ class SpeedProfile:
         t = np.asarray(t, dtype=float)
         tk, wk = self.times, self.speeds
         slopes = np.append(np.diff(wk) / np.diff(tk), 0.0)  # constant after the last point
-        start = np.concatenate([[0.0], np.cumsum(0.5 * (wk[1:] + wk[:-1]) * np.diff(tk))])
+        start = self.breakpoint_angles
         i = np.clip(np.searchsorted(tk, t, side="right") - 1, 0, tk.size - 1)
         dt = t - tk[i]
         return start[i] + wk[i] * dt + 0.5 * slopes[i] * dt**2
+
+    @property
+    def breakpoint_angles(self) -> np.ndarray:
+        """θ at every breakpoint (rad): the trapezoids of the linear speed summed in order."""
+        tk, wk = self.times, self.speeds
+        return np.concatenate([[0.0], np.cumsum(0.5 * (wk[1:] + wk[:-1]) * np.diff(tk))])
 
     @property
     def max_speed(self) -> float:

@@ -4,7 +4,8 @@ The finite-element rotor is reduced by Craig–Bampton component-mode synthesis:
 translations at the ball bearings stay physical (the contact forces act on them), the rest
 is represented by the fixed-interface modes below a cut-off frequency. Gyroscopic and
 damping matrices are projected on the same basis; gravity, unbalance and the bearing
-contact forces drive it. The jitted right-hand side and RK4 loop are in ``_kernels.py``.
+contact forces drive it. The jitted right-hand side and RK4 loop are in
+``_rotor_kernel.py`` (the ball contacts in ``_contact.py``).
 """
 
 from __future__ import annotations
@@ -22,10 +23,18 @@ from ..bearing.load import solve_contact_statics
 from ..rotor.components import Unbalance
 from ..rotor.model import GRAVITY, Rotor
 from ..rotor.supports import BallBearingSupport, LinearBearing
-from . import _kernels as kern
+from . import _rotor_kernel as kern
 from .bearing_sim import MAX_SUBSTEPS, check_steps, sample_count
 from .defects import Spall
-from .pack import HousingModel, pack_defects, pack_params
+from .pack import (
+    is_perfect,
+    pack_bearing,
+    pack_housing,
+    pack_motion,
+    pack_order_forces,
+    pack_profile,
+    pack_rotor,
+)
 from .profiles import SpeedProfile, constant
 
 
@@ -156,7 +165,10 @@ class MotorExcitation:
 class RotorSimulation:
     """Result of :func:`simulate_rotor` (time last).
 
-    time (n_t,) s; shaft_angle (n_t,) rad; speed (n_t,) rad/s; bearing_nodes; bearing_forces
+    time (n_t,) s; shaft_angle (n_t,) rad; speed (n_t,) rad/s; states (n_s, n_t): the
+    reduced coordinates q (n, m or kg^½·m for the modal ones), their rates q̇, the
+    housings' (x_h, y_h, ẋ_h, ẏ_h) per ball bearing (m, m/s; zero without a housing) and
+    the shaft angle (rad), n_s = 2n + 4 n_b + 1; bearing_forces
     (n_b, 2, n_t) N (on the shaft); housing_acceleration (n_b, 2, n_t) m/s² (x horizontal,
     y vertical; zeros without housings); displacement(node) → (2, n_t) m; fs; elapsed."""
 
@@ -174,8 +186,8 @@ class RotorSimulation:
     def displacement(self, node: int) -> np.ndarray:
         """(u_x, u_y) of shaft ``node`` over time, m."""
         n = self.reduced.K.shape[0]
-        q = self.states[:, :n]
-        return np.stack([q @ self.reduced.shape(node, "x"), q @ self.reduced.shape(node, "y")])
+        q = self.states[:n]
+        return np.stack([self.reduced.shape(node, "x") @ q, self.reduced.shape(node, "y") @ q])
 
 
 def simulate_rotor(
@@ -185,7 +197,6 @@ def simulate_rotor(
     fs: float = 5000.0,
     *,
     unbalance=(),
-    housings=None,
     defects=None,
     contact_damping: float = 200.0,
     cutoff_hz: float = 1500.0,
@@ -199,8 +210,9 @@ def simulate_rotor(
     constant speed in rad/s) for ``duration`` s (default: the profile's length), sampled at
     ``fs`` Hz.
 
-    unbalance : (node, mass × radius kg·m, phase) tuples; housings : {node: HousingModel}
-    under the bearings; defects : {node: [Spall, ...]}; max_order : the highest order you
+    unbalance : (node, mass × radius kg·m, phase) tuples; defects : {node: [Spall, ...]};
+    each ball bearing's :class:`~rotorlab.rotor.Housing` (its ``housing``) is simulated
+    with it, its mass on its springs; max_order : the highest order you
     will analyse, checked against fs/2 at the top speed; motor : a
     :class:`MotorExcitation` (the belt-driven motor's order force), or None. Other supports
     of the rotor (belt, linear bearings, joints) stay linear, and so does each ball bearing's
@@ -215,10 +227,9 @@ def simulate_rotor(
     if not isinstance(unbalance, list | tuple):
         raise TypeError(f"unbalance must be a list of (node, mass·radius, phase) tuples or "
                         f"Unbalance, got {type(unbalance).__name__} {unbalance!r:.80}")
-    for name, value in (("housings", housings), ("defects", defects)):
-        if value is not None and not isinstance(value, dict):
-            raise TypeError(f"{name} must be a dict keyed by bearing node, got "
-                            f"{type(value).__name__} {value!r:.80}")
+    if defects is not None and not isinstance(defects, dict):
+        raise TypeError(f"defects must be a dict keyed by bearing node, got "
+                        f"{type(defects).__name__} {defects!r:.80}")
     if duration is None:
         if prof.times.size < 2:
             raise ValueError("duration is needed with a constant speed")
@@ -256,9 +267,12 @@ def simulate_rotor(
         if top >= fs / 2:
             raise ValueError(f"fs={fs:.6g} Hz is too low for the motor's order {motor.order:g}: "
                              f"it reaches {top:.6g} Hz ≥ fs/2 at the top speed")
-    housings = dict(housings or {})
     defects = {node: v.items_of(f"defects[{node}]", d, Spall)
                for node, d in (defects or {}).items()}
+    elsewhere = [node for node in defects if node not in {s.node for s in ball}]
+    if elsewhere:  # a spall where no ball bearing sits would be silently left out
+        raise ValueError(f"defects has node(s) {elsewhere!r:.80} without a BallBearingSupport: "
+                         f"the ball bearings sit at nodes {[s.node for s in ball]}")
     n_samples = sample_count(duration, fs)
     if n_samples < 2:
         raise ValueError(f"duration={duration:.6g} s at fs={fs:.6g} Hz gives fewer than 2 "
@@ -271,53 +285,30 @@ def simulate_rotor(
          if isinstance(s, BallBearingSupport) else s for s in rotor.supports])
     nodes = tuple(s.node for s in ball)
     red = craig_bampton(linear, nodes, cutoff_hz)
-    n = red.K.shape[0]
-    bp = np.zeros((len(ball), kern.N_PARAMS + 2 * max(s.bearing.n_balls for s in ball)))
-    per_bearing = []
-    for b, s in enumerate(ball):
-        h = housings.get(s.node)
-        if h is not None and not isinstance(h, HousingModel):
-            raise TypeError(f"housings[{s.node}] must be a HousingModel")
-        row = pack_params(s.bearing, journal_mass=1.0, journal_damping=0.0,
-                          journal_stiffness=0.0, contact_damping=contact_damping,
-                          load=np.array([0.0, -(h.mass * GRAVITY if h else 0.0)]),
-                          unbalance=0.0, unbalance_phase=0.0, slip=0.0, housing=h,
-                          cage_angle=0.0)
-        bp[b, : row.size] = row
-        per_bearing.append(pack_defects(s.bearing, defects.get(s.node, ())))
-    # one (m, 4) table per bearing; rows of zero width (no dip anywhere) pad the shorter ones
-    dfx = np.zeros((len(ball), max(1, max(len(d) for d in per_bearing)), 4))
-    for b, d in enumerate(per_bearing):
-        dfx[b, : len(d)] = d
-    # rows [me, phase, order, directional, cos α, sin α, x shape, y shape] (see _kernels)
-    rows = [(u.magnitude, u.phase, 1.0, 0.0, 1.0, 0.0, u.node) for u in items]
-    if motor is not None:
-        rows.append((motor.mass_radius, motor.phase, motor.order, 1.0, math.cos(motor.angle),
-                     math.sin(motor.angle), motor.node))
-    unb = np.zeros((len(rows), 6 + 2 * n))
-    for i, (*head, node) in enumerate(rows):
-        unb[i, :6] = head
-        unb[i, 6 : 6 + n] = red.shape(node, "x")
-        unb[i, 6 + n :] = red.shape(node, "y")
+    bearings = tuple(
+        pack_bearing(s.bearing, contact_damping=contact_damping, slip=0.0, cage_angle=0.0,
+                     # a housing's weight rests on its springs
+                     housing=pack_housing(s.housing, (0.0, -s.housing.mass * GRAVITY)
+                                          if s.housing is not None else (0.0, 0.0)))
+        for s in ball)
+    profiles = tuple(pack_profile(s.bearing, defects.get(s.node, ()), name=f"defects[{s.node}]")
+                     for s in ball)
+    if all(is_perfect(p) for p in profiles):
+        profiles = None  # perfect races: the kernel compiles without the profile code
     minv = np.linalg.inv(red.M)
-    # the products with M⁻¹, formed once: q̈ = M⁻¹f₀ − M⁻¹K q − (M⁻¹C + ω M⁻¹G) q̇ + M⁻¹F
-    kd, cd, gd = minv @ red.K, minv @ red.C, minv @ red.G
-    minv_f0 = minv @ red.gravity
-    pb = np.ascontiguousarray(minv[:, : 2 * len(ball)])  # the bearing forces act there
-    pu = np.zeros((len(rows), 2, n))
-    for i in range(len(rows)):
-        pu[i, 0] = minv @ unb[i, 6 : 6 + n]
-        pu[i, 1] = minv @ unb[i, 6 + n :]
-    spalls = dfx if any(len(d) for d in per_bearing) else None  # None: compiled without
-    s0 = _static_state(red, ball, bp, housings)
+    matrices = pack_rotor(red, minv, len(ball))
+    order_forces = pack_order_forces(red, minv, items, motor)
+    s0 = _static_state(red, ball)
     v.allocation("duration", duration, n_samples * (s0.size + 4 * len(ball)))
     t_out = np.arange(n_samples) / fs
     n_sub = (_substeps(red, ball, fs, contact_damping) if substeps is None
              else v.integer("substeps", substeps, 1, MAX_SUBSTEPS))
     check_steps(n_sub, t_out.size, fs)
-    states = np.empty((t_out.size, s0.size))
-    forces = np.empty((t_out.size, len(ball), 2))
-    hacc = np.empty((t_out.size, len(ball), 2))
+    # time is the last axis, as in the result
+    states = np.empty((s0.size, t_out.size))
+    forces = np.empty((len(ball), 2, t_out.size))
+    hacc = np.empty((len(ball), 2, t_out.size))
+    motion = pack_motion(prof)
     start = time.perf_counter()
     # with a progress callback the run goes in pieces, each starting from the state the last
     # one ended in (the same arithmetic: the results do not change)
@@ -327,34 +318,37 @@ def simulate_rotor(
     edges = edges if edges.size > 1 else np.array([0, 0])
     theta0 = float(s0[-1])  # the shaft angle at t = 0; every piece counts from it
     state = s0
+    # the balls' profile offsets at the middle and the end of a step (scratch), or None for
+    # perfect races: the kernel then compiles without the profile code
+    most_balls = max(s.bearing.n_balls for s in ball)
+    offsets = ((None, None) if profiles is None
+               else (np.zeros((len(ball), most_balls)), np.zeros((len(ball), most_balls))))
     for a, b in zip(edges[:-1], edges[1:], strict=True):
-        kern.integrate_rotor(state, theta0, t_out[a : b + 1], n_sub, minv_f0, kd, cd, gd, pb,
-                             pu, unb, prof.times, prof.speeds, bp, spalls, states[a : b + 1],
-                             forces[a : b + 1], hacc[a : b + 1])
-        state = states[b].copy()
+        kern.integrate_rotor(state, theta0, t_out, int(a), int(b), n_sub, matrices, bearings,
+                             profiles, order_forces, motion, *offsets, states, forces, hacc)
+        state = np.ascontiguousarray(states[:, b])
         if progress is not None:
             progress(b / (t_out.size - 1) if t_out.size > 1 else 1.0)
     elapsed = time.perf_counter() - start
     if not (np.all(np.isfinite(states)) and np.all(np.isfinite(forces))):
         raise ValueError(f"the integration diverged (non-finite state or bearing force) with "
                          f"substeps={n_sub}: raise substeps")
-    return RotorSimulation(red, t_out, states[:, -1].copy(), prof.speed(t_out), states,
-                           np.moveaxis(forces, 0, -1).copy(), np.moveaxis(hacc, 0, -1).copy(),
-                           fs, elapsed, n_sub)
+    return RotorSimulation(red, t_out, states[-1].copy(), prof.speed(t_out), states, forces,
+                           hacc, fs, elapsed, n_sub)
 
 
-def _static_state(red, ball, bp, housings):
+def _static_state(red, ball):
     """Static equilibrium under gravity with the nonlinear bearings and the housings on
     their springs: Newton on (q, housing displacements) with the contact Jacobians."""
     n = red.K.shape[0]
     nb = len(ball)
-    housed = [b for b in range(nb) if bp[b, kern.P_HAS_H]]
+    housed = [b for b in range(nb) if ball[b].housing is not None]
     nh = 2 * len(housed)
     kh = np.zeros((nh, nh))
     wh = np.zeros(nh)
     for i, b in enumerate(housed):
-        h = housings[ball[b].node]
-        kh[2 * i, 2 * i], kh[2 * i + 1, 2 * i + 1] = h.kx, h.ky
+        h = ball[b].housing
+        kh[2 * i, 2 * i], kh[2 * i + 1, 2 * i + 1] = h.kxx, h.kyy
         wh[2 * i + 1] = -h.mass * GRAVITY
     # the reduced rotor and the housings' springs as one linear structure, the ball bearings
     # between them (the same Newton as rotorlab.linear.linearise_ball_bearings), started

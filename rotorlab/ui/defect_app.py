@@ -33,8 +33,18 @@ from ..plotting.spectra import (
 from ..signal.defect_analysis import defect_spectra
 from ..sim import Spall, simulate_bearing
 from ..units import rpm
-from ._base import FIRST_RUN_MODES, App, preparing_placeholder
-from ._controls import _LAYOUT, _STYLE, dropdown, log_slider, slider, table_html
+from ._base import FIRST_RUN_MODES, App, RunControls, preparing_placeholder
+from ._controls import (
+    _LAYOUT,
+    _STYLE,
+    build_panel,
+    checkbox,
+    control,
+    dropdown,
+    released_slider,
+    table_html,
+    toggle,
+)
 from ._figure import FigureWidget
 
 BEARING = "6206"
@@ -48,28 +58,23 @@ SAMPLING_RATES = (("10 kHz", 10000.0), ("20 kHz", 20000.0), ("40 kHz", 40000.0),
 #: neither the spall nor the bearing load. Assumed here: a small, early spall 1.0 mm long
 #: in the rolling direction and 10 µm deep (a 1 mm gap lets the 9.96 mm ball drop
 #: 25 µm, so the depth limits the drop), at the bottom of the outer race (270° from +x,
-#: the middle of the load zone of a downward load), and a radial load of 300 N per
-#: bearing — the weight of shaft, disc and pulley (about 17 kg) shared by the two bearings
-#: plus the vertical belt pull; sensor noise 0.5 m/s² rms; 1 s at 20 kHz (1 Hz bins).
+#: the middle of the load zone of a downward load), and an assumed radial load of 300 N on
+#: the one bearing simulated (the thesis gives none for its defect test; on the rotorlab rig
+#: model, rotorlab.rig, the statics put ~460 N on bearing B and ~13 N on A); sensor noise
+#: 0.5 m/s² rms; 1 s at 20 kHz (1 Hz bins).
 THESIS_PRESET = dict(defect="outer", width=1.0, depth=10.0, angle=270.0, speed=1180.0,
                      load=300.0, clearance=40.0, slip=0.0, duration=1.0, fs=20000.0, noise=0.5,
                      band_mode="auto", compare=True)
 
-_BUSY_STYLE = ("color:#7a4b00;background:#fff4e0;border-left:4px solid #f0a020;"
-               "padding:4px 10px;font-family:system-ui,sans-serif;")
 _N_STAGES = 4  # damaged simulation, healthy simulation, spectra, figures
 #: The record is simulated at OVERSAMPLE × the sampling rate and brought down to it through
-#: an anti-aliasing low-pass (:func:`rotorlab.plotting.spectra.anti_alias_decimate`), as a
+#: an anti-aliasing low-pass (:func:`rotorlab.signal.anti_alias_decimate`), as a
 #: data-acquisition system does: point samples of the sharp spall strikes alias into the band
 #: near fs/2, where they beat with the sample grid and give false sidebands. At the defaults
 #: the RK4 step stays the same (1 substep at 40 kHz instead of 2 at 20 kHz).
 OVERSAMPLE = 2
 
 
-def _no_drag(control):
-    """Report a slider's value on release only: one run per release, none queued."""
-    control.continuous_update = False
-    return control
 
 
 class DefectSpectraApp(App):
@@ -86,32 +91,6 @@ class DefectSpectraApp(App):
         simulation" note, and simulates in a background thread (the Voilà app)."""
         super().__init__()
         v.choice("first_run", first_run, FIRST_RUN_MODES)
-        self._loading = False
-        self.defect = widgets.ToggleButtons(options=DEFECTS, value="outer",
-                                            description="defect", style=_STYLE)
-        self.width = _no_drag(slider("spall width (mm)", 1.0, 0.1, 20.0,
-                                     0.05, ".2f"))
-        self.depth = _no_drag(slider("spall depth (µm)", 10.0, 0.0, 100.0, 0.5, ".1f"))
-        self.angle = _no_drag(slider("defect position (°)", 270.0, 0.0, 360.0, 1.0,
-                                     ".0f"))
-        self.speed = _no_drag(slider("shaft speed (rpm)", 1200.0, 100.0, 6000.0, 10.0, ".0f"))
-        self.load = _no_drag(log_slider("radial load (N)", 500.0, 1.0, 4.0, 0.01,
-                                        ".4g"))
-        self.clearance = _no_drag(slider("diametral clearance (µm)", 40.0, 0.0, 100.0, 1.0,
-                                         ".0f"))
-        # real cages lag their rolling speed by 1–2 % (the thesis's FTF of 7.72 Hz is 1.5–2 %
-        # below the no-slip value); the simulation and the fault lines both follow it
-        self.slip = _no_drag(slider("cage slip (%)", 0.0, 0.0, 5.0, 0.1, ".1f"))
-        self.duration = _no_drag(slider("record length (s)", 1.0, 0.25, 4.0, 0.25, ".2f"))
-        self.fs = dropdown("sampling rate", SAMPLING_RATES, 20000.0)
-        self.noise = _no_drag(slider("sensor noise (m/s² rms)", 0.5, 0.0, 20.0, 0.1, ".1f"))
-        self.band_mode = widgets.ToggleButtons(
-            options=[("auto (spectral kurtosis)", "auto"), ("manual", "manual")], value="auto",
-            description="envelope band", style=_STYLE)
-        self.band = widgets.FloatRangeSlider(
-            value=(2.0, 8.0), min=0.05, max=self._band_max(20000.0), step=0.05,
-            description="manual band (kHz)", readout_format=".2f", continuous_update=False,
-            style=_STYLE, layout=widgets.Layout(**_LAYOUT))
         #: the manual band the user set (kHz). A lower sampling rate cannot analyse above
         #: 0.49·fs, so the slider then shows (and a run uses) the part below that, with a
         #: note; the band the user set is kept and comes back when the rate allows it. A band
@@ -120,26 +99,17 @@ class DefectSpectraApp(App):
         #: span shrinks and says what it can show, rather than forgetting it.)
         self.requested_band = (2.0, 8.0)
         self._band_note = ""
-        self.compare = widgets.Checkbox(value=True, description="compare with healthy",
-                                        style=_STYLE, layout=widgets.Layout(**_LAYOUT))
-        self.auto_run = widgets.Checkbox(value=True, description="run on release",
-                                         indent=False, layout=widgets.Layout(width="10em"))
-        self.run_button = widgets.Button(description="Run", icon="play", button_style="primary",
-                                         tooltip="simulate and analyse with these settings")
-        self.preset = widgets.Button(description="thesis: outer-ring defect at 1180 rpm",
-                                     icon="book", layout=widgets.Layout(width="22em"),
-                                     tooltip="6206, outer-race spall 1.0 mm × 10 µm, 1180 rpm, "
-                                             "300 N (assumed; see the docstring)")
-        self.progress = widgets.IntProgress(value=0, min=0, max=_N_STAGES, description="",
-                                            layout=widgets.Layout(width="12em",
-                                                                  visibility="hidden"))
-        self.busy = widgets.HTML(value="", layout=widgets.Layout(min_height="1.6em"))
+        self.run_controls = RunControls("simulate and analyse with these settings",
+                                        maximum=_N_STAGES, hide_idle_bar=True,
+                                        busy_prefix="Computing: ")
+        self.run_button = self.run_controls.button
+        self.progress = self.run_controls.progress
+        self.busy = self.run_controls.busy
+        self.run_button.on_click(lambda _: self.run())
         self.report = widgets.HTML()
-        self.running = False
         self.runs = 0
         self.timings: dict[str, float] = {}
         self._healthy_cache = None
-
         self.result = None
         self.time_figure = self.spectrum_figure = self.envelope_figure = None
         self.figures = widgets.VBox([preparing_placeholder(
@@ -147,51 +117,75 @@ class DefectSpectraApp(App):
             "first time on a new machine also ~10 s to compile it). The controls can be set "
             "meanwhile.")])
 
-        self._inputs = [self.defect, self.width, self.depth, self.angle, self.speed, self.load,
-                        self.clearance, self.slip, self.duration, self.fs, self.noise,
-                        self.band_mode, self.band, self.compare]
-        for control in self._inputs:
-            control.observe(self._on_input, names="value")
-        self.run_button.on_click(lambda _: self.run())
-        self.preset.on_click(lambda _: self.load_thesis_preset())
-        self._sync_enabled()
-
-        controls = widgets.VBox([
-            self.preset,
-            widgets.HTML("<b>Defect</b> (bearing 6206, outer ring fixed, load downward)"),
-            self.defect, self.width, self.depth, self.angle,
+        rerun = "_on_input"  # every input asks for a new run (on release: one run, none queued)
+        controls = build_panel(self, [
+            control("preset", widgets.Button, description="thesis: outer-ring defect at 1180 rpm",
+                    icon="book", layout=widgets.Layout(width="22em"),
+                    tooltip="6206, outer-race spall 1.0 mm × 10 µm, 1180 rpm, 300 N (assumed; "
+                            "see the docstring)", click="_on_preset"),
+            "<b>Defect</b> (bearing 6206, outer ring fixed, load downward)",
+            control("defect", toggle, "defect", DEFECTS, "outer", on=rerun),
+            control("width", released_slider, "spall width (mm)", 1.0, 0.1, 20.0, 0.05, ".2f",
+                    on=rerun),
+            control("depth", released_slider, "spall depth (µm)", 10.0, 0.0, 100.0, 0.5, ".1f",
+                    on=rerun),
+            control("angle", released_slider, "defect position (°)", 270.0, 0.0, 360.0, 1.0,
+                    ".0f", on=rerun),
             widgets.HTML("<small>Width along the rolling direction. Position from +x, "
                          "counter-clockwise: the load points down, so 270° is the middle of "
                          "the load zone; for the inner race and the ball it is the position "
                          "at t = 0.</small>", layout=widgets.Layout(width="30em")),
-            widgets.HTML("<b>Operating point</b>"),
-            self.speed, self.load, self.clearance, self.slip,
-            widgets.HTML("<b>Record and analysis</b>"),
-            self.duration, self.fs, self.noise, self.band_mode, self.band, self.compare,
+            "<b>Operating point</b>",
+            control("speed", released_slider, "shaft speed (rpm)", 1200.0, 100.0, 6000.0, 10.0,
+                    ".0f", on=rerun),
+            control("load", released_slider, "radial load (N)", 500.0, 1.0, 4.0, 0.01, ".4g",
+                    log=True, on=rerun),
+            control("clearance", released_slider, "diametral clearance (µm)", 40.0, 0.0, 100.0,
+                    1.0, ".0f", on=rerun),
+            # real cages lag their rolling speed by 1–2 % (the thesis's FTF of 7.72 Hz is
+            # 1.5–2 % below the no-slip value); the simulation and the fault lines follow it
+            control("slip", released_slider, "cage slip (%)", 0.0, 0.0, 5.0, 0.1, ".1f", on=rerun),
+            "<b>Record and analysis</b>",
+            control("duration", released_slider, "record length (s)", 1.0, 0.25, 4.0, 0.25,
+                    ".2f", on=rerun),
+            control("fs", dropdown, "sampling rate", SAMPLING_RATES, 20000.0, on=rerun),
+            control("noise", released_slider, "sensor noise (m/s² rms)", 0.5, 0.0, 20.0, 0.1,
+                    ".1f", on=rerun),
+            control("band_mode", toggle, "envelope band",
+                    [("auto (spectral kurtosis)", "auto"), ("manual", "manual")], "auto",
+                    on=rerun),
+            control("band", widgets.FloatRangeSlider, value=self.requested_band, min=0.05,
+                    max=self._band_max(20000.0), step=0.05, description="manual band (kHz)",
+                    readout_format=".2f", continuous_update=False, style=_STYLE,
+                    layout=widgets.Layout(**_LAYOUT), on=rerun),
+            control("compare", checkbox, "compare with healthy", True, on=rerun),
         ])
+        self.auto_run = widgets.Checkbox(value=True, description="run on release",
+                                         indent=False, layout=widgets.Layout(width="10em"))
+        self._sync_enabled()
         self.widget = widgets.VBox([
             widgets.HTML(f"<h3 style='margin:4px 0'>{self.title}</h3>"),
             widgets.HBox([controls, self.report]),
-            widgets.HBox([self.run_button, self.auto_run, self.progress, self.busy]),
+            self.run_controls.row(self.auto_run),
             self.status,
             self.figures,
         ])
         if first_run == "now":
             self._first_run()  # the defaults: an error here is a bug, not input
         else:
-            self._set_busy("preparing the simulation…")
+            self.run_controls.start("preparing the simulation…")
             self._run_in_background(self._first_run)
 
     def _first_run(self):
         """Simulate and analyse the current settings and put the figures up (new
         FigureWidgets, so a page that connects later still gets them whole)."""
-        self._set_busy("the first run")
+        self.run_controls.start("the first run")
         try:
             result = self._compute()
             figures = [FigureWidget(build(result)) for build in (
                 time_signal_figure, amplitude_spectrum_figure, envelope_spectrum_figure)]
         finally:
-            self._clear_busy()
+            self.run_controls.finish()
         self.result = result
         self.time_figure, self.spectrum_figure, self.envelope_figure = figures
         self.figures.children = figures
@@ -239,16 +233,13 @@ class DefectSpectraApp(App):
         fits; no run."""
         top = self._band_max(fs)
         lo, hi = self.requested_band
-        self._loading, was = True, self._loading
-        try:
+        with self.quiet():
             if top > self.band.max:
                 self.band.max = top
                 self.band.value = (min(lo, top), min(hi, top))
             else:
                 self.band.value = (min(lo, top), min(hi, top))
                 self.band.max = top
-        finally:
-            self._loading = was
 
     def _label(self) -> str:
         op = (f"{self.speed.value:.0f} rpm, {self.load.value:.0f} N, clearance "
@@ -262,28 +253,6 @@ class DefectSpectraApp(App):
                 f"{op}")
 
     # --- the computation -----------------------------------------------------------------
-    def _stage(self, n: int, text: str) -> None:
-        self.progress.value = n
-        self.busy.value = (f'<div class="rotorlab-busy" style="{_BUSY_STYLE}">⏳ Computing: '
-                           f"{html.escape(text)}</div>")
-
-    def _set_busy(self, text: str) -> None:
-        self.running = True
-        self.run_button.disabled = True
-        self.run_button.description = "Running…"
-        self.run_button.icon = "hourglass-half"
-        self.progress.layout.visibility = "visible"
-        self._stage(0, text)
-
-    def _clear_busy(self) -> None:
-        self.running = False
-        self.busy.value = ""
-        self.progress.value = 0
-        self.progress.layout.visibility = "hidden"
-        self.run_button.disabled = False
-        self.run_button.description = "Run"
-        self.run_button.icon = "play"
-
     def _simulate(self, b, defects, speed, load, duration, fs):
         """The bearing simulated at OVERSAMPLE × ``fs`` (Hz)."""
         return simulate_bearing(b, speed, load, duration, OVERSAMPLE * fs, defects=defects,
@@ -307,19 +276,19 @@ class DefectSpectraApp(App):
         defects = self._defects()  # Spall checks its own width and depth
         band = self._band(fs)
         timings = {}
-        self._stage(0, f"simulating {duration:g} s at {OVERSAMPLE * fs / 1e3:g} kHz "
+        self.run_controls.stage(0, f"simulating {duration:g} s at {OVERSAMPLE * fs / 1e3:g} kHz "
                        f"({self.defect.label.lower()})")
         t0 = time.perf_counter()
         sim = self._simulate(b, defects, speed, load, duration, fs)
         timings["simulation"] = time.perf_counter() - t0
-        self._stage(1, "simulating the healthy bearing")
+        self.run_controls.stage(1, "simulating the healthy bearing")
         healthy = None
         timings["healthy"] = 0.0
         if self.compare.value and self.defect.value != "none":
             t0 = time.perf_counter()
             healthy, cached = self._healthy(b, speed, load, duration, fs)
             timings["healthy"] = 0.0 if cached else time.perf_counter() - t0
-        self._stage(2, "spectra, envelope and peak matching")
+        self.run_controls.stage(2, "spectra, envelope and peak matching")
         t0 = time.perf_counter()
         result = defect_spectra(sim, self.defect.value, band=band, healthy=healthy,
                                 decimate=OVERSAMPLE, noise_rms=float(self.noise.value),
@@ -337,17 +306,17 @@ class DefectSpectraApp(App):
             self._guarded(self._first_run)
             return self.result
         start = time.perf_counter()
-        self._set_busy("starting")
+        self.run_controls.start("starting")
         try:
             result = self._guarded(self._compute)
             if result is None:
                 return None
-            self._stage(3, "drawing")
+            self.run_controls.stage(3, "drawing")
             t0 = time.perf_counter()
             drawn = self._guarded(self._draw, result)
             self.timings["figures"] = time.perf_counter() - t0
         finally:
-            self._clear_busy()
+            self.run_controls.finish()
         if drawn is None:
             return None
         self.timings["total"] = time.perf_counter() - start
@@ -375,21 +344,23 @@ class DefectSpectraApp(App):
     def _on_input(self, change):
         if change["owner"] is self.fs:
             self._fit_band(float(self.fs.value))
-        elif change["owner"] is self.band and not self._loading:
+        elif change["owner"] is self.band and not self.is_quiet:
             self.requested_band = tuple(float(v) for v in self.band.value)
         self._sync_enabled()
-        if self._loading:
+        if self.is_quiet:
             return
         if self.auto_run.value:
             self.run()
         else:
             self._show_info("Settings changed: press <b>Run</b> to simulate them.")
 
+    def _on_preset(self, _button):
+        self.load_thesis_preset()
+
     def load_thesis_preset(self):
         """Set the controls to :data:`THESIS_PRESET` and run once."""
         p = THESIS_PRESET
-        self._loading = True
-        try:
+        with self.quiet():
             self.fs.value = p["fs"]
             self._fit_band(p["fs"])
             self.defect.value = p["defect"]
@@ -404,8 +375,6 @@ class DefectSpectraApp(App):
             self.noise.value = p["noise"]
             self.band_mode.value = p["band_mode"]
             self.compare.value = p["compare"]
-        finally:
-            self._loading = False
         self._sync_enabled()
         return self.run()
 

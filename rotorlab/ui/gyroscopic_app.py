@@ -7,70 +7,34 @@ from __future__ import annotations
 import math
 import re
 import time
+from dataclasses import replace
 
 import ipywidgets as widgets
 import numpy as np
 
 from .._blas import single_threaded_blas
-from ..examples import BENCH_STEEL
+from ..examples import overhung_disc, overhung_rotor_any_overhang
 from ..linear import campbell, modal
-from ..materials import Material
 from ..plotting.rotor import campbell_figure, mode_shape_2d_figure, mode_shape_figure
-from ..rotor import Disc, Joint, LinearBearing, OverhungDisc, Rotor, ShaftSection
+from ..rotor import Disc, Joint, Rotor, ShaftSection
 from ..units import rpm, to_rpm
 from ._base import App
-from ._controls import int_slider, log_slider, slider, table_html
+from ._controls import build_panel, control, int_slider, log_slider, slider, table_html
 from ._figure import FigureWidget
 
-#: shaft of :func:`rotorlab.examples.overhung_rotor`: Ø30 mm, bearings at 50 and 350 mm
-SHAFT_DIAMETER = 0.03
-BEARINGS = (0.05, 0.35)
-ELEMENT = 0.025  # target element length (m): the example's 20 elements over 500 mm
 N_SPEEDS = 80
 N_MODES = 6
-#: a (nearly) massless shaft for the closed-form idealisation in FE
-_LIGHT = Material(BENCH_STEEL.youngs_modulus, BENCH_STEEL.poisson_ratio, 1e-3,
-                  name="massless shaft")
+#: density of the (nearly) massless shaft of the closed form's idealisation in FE, kg/m³
+LIGHT_DENSITY = 1e-3
 
 
-def overhung_rotor(overhang: float = 0.15, disc_diameter: float = 0.25,
-                   disc_width: float = 0.02, bearing_stiffness: float = 1e8, *,
-                   rigid_bearings: bool = False) -> Rotor:
-    """The rotor of :func:`rotorlab.examples.overhung_rotor` without damping, meshed by
-    sections so that nodes fall on the bearings and the disc for any ``overhang`` (m):
-    a Ø30 mm steel shaft with bearings of ``bearing_stiffness`` (N/m) at 50 and 350 mm and a
-    rigid steel disc (``disc_diameter`` × ``disc_width``, m) at its end, ``overhang`` beyond
-    the second bearing. ``rigid_bearings`` replaces the bearings by pinned joints
-    (translations fixed, tilts free). Elements are about 25 mm long; with the default
-    overhang the mesh is the example's."""
-    n_over = max(1, round(overhang / ELEMENT))
-    spans = [(BEARINGS[0], round(BEARINGS[0] / ELEMENT)),
-             (BEARINGS[1] - BEARINGS[0], round((BEARINGS[1] - BEARINGS[0]) / ELEMENT)),
-             (overhang, n_over)]
-    shaft = [ShaftSection(length, SHAFT_DIAMETER, material=BENCH_STEEL, n_elements=n)
-             for length, n in spans]
-    n_b0, n_b1 = spans[0][1], spans[0][1] + spans[1][1]
-    n_end = n_b1 + n_over
-    disc = Disc.from_geometry(n_end, disc_diameter, disc_width, 0.0, BENCH_STEEL)
-    if rigid_bearings:
-        supports = [Joint("spherical", n_b0), Joint("spherical", n_b1)]
-    else:
-        supports = [LinearBearing(n_b0, bearing_stiffness), LinearBearing(n_b1, bearing_stiffness)]
-    return Rotor(shaft, [disc], supports, name="overhung rotor")
-
-
-def closed_form(overhang: float, disc: Disc) -> OverhungDisc:
-    """The disc on a massless Euler–Bernoulli cantilever of the shaft's EI, clamped at the
-    outboard bearing (the idealisation of :class:`rotorlab.OverhungDisc`)."""
-    ei = BENCH_STEEL.youngs_modulus * math.pi * SHAFT_DIAMETER**4 / 64.0
-    return OverhungDisc(overhang, ei, disc.mass, disc.polar_inertia, disc.diametral_inertia)
-
-
-def cantilever_fe(overhang: float, disc: Disc) -> Rotor:
+def cantilever_fe(overhang: float, disc: Disc, shaft: ShaftSection) -> Rotor:
     """The closed form's idealisation as a finite-element model: one Euler–Bernoulli element
-    without rotary inertia, a (nearly) massless shaft, clamped at node 0, disc at node 1."""
+    of ``shaft``'s section and modulus, ``overhang`` (m) long, without rotary inertia and
+    (nearly) without mass, clamped at node 0, ``disc`` at node 1."""
+    light = replace(shaft.material, density=LIGHT_DENSITY, name="massless shaft")
     d = Disc(1, disc.mass, disc.polar_inertia, disc.diametral_inertia)
-    return Rotor([ShaftSection(overhang, SHAFT_DIAMETER, material=_LIGHT)], [d],
+    return Rotor([ShaftSection(overhang, shaft.outer_diameter, material=light)], [d],
                  [Joint("cylindrical", 0)], shear=False, rotary_inertia=False)
 
 
@@ -114,20 +78,29 @@ class GyroscopicApp(App):
                  disc_width_mm: float = 20.0, bearing_stiffness: float = 1e8,
                  max_rpm: float = 25000.0):
         super().__init__()
-        self._loading = False
-        self.overhang = slider("overhang L (mm)", overhang_mm, 25.0, 400.0, 5.0, ".0f")
-        self.disc_diameter = slider("disc diameter D (mm)", disc_diameter_mm, 40.0, 500.0, 5.0,
-                                    ".0f")
-        self.disc_width = slider("disc width w (mm)", disc_width_mm, 2.0, 400.0, 1.0, ".0f")
-        self.stiffness = log_slider("bearing stiffness k (N/m)", bearing_stiffness, 5.0, 10.0,
-                                    0.05, ".3g")
-        self.max_rpm = slider("maximum speed (rpm)", max_rpm, 1000.0, 60000.0, 500.0, ".0f")
-        self.orders = widgets.Text(value="1, 2", description="excitation orders (× speed)",
-                                   continuous_update=False, style={"description_width": "15em"},
-                                   layout=widgets.Layout(width="30em"))
-        self.mode_rpm = slider("mode-shape speed (rpm)", min(10000.0, max_rpm), 0.0,
-                               max_rpm, 100.0, ".0f")
-        self.mode = int_slider("mode (1 = lowest)", 1, 1, N_MODES)
+        rotor, mode = "_on_rotor", "_on_mode"
+        controls = build_panel(self, [
+            "<b>Rotor</b>",
+            control("overhang", slider, "overhang L (mm)", overhang_mm, 25.0, 400.0, 5.0, ".0f",
+                    on=rotor),
+            control("disc_diameter", slider, "disc diameter D (mm)", disc_diameter_mm, 40.0,
+                    500.0, 5.0, ".0f", on=rotor),
+            control("disc_width", slider, "disc width w (mm)", disc_width_mm, 2.0, 400.0, 1.0,
+                    ".0f", on=rotor),
+            control("stiffness", log_slider, "bearing stiffness k (N/m)", bearing_stiffness,
+                    5.0, 10.0, 0.05, ".3g", on=rotor),
+            "<b>Campbell diagram</b>",
+            control("max_rpm", slider, "maximum speed (rpm)", max_rpm, 1000.0, 60000.0, 500.0,
+                    ".0f", on=rotor),
+            control("orders", widgets.Text, value="1, 2",
+                    description="excitation orders (× speed)", continuous_update=False,
+                    style={"description_width": "15em"}, layout=widgets.Layout(width="30em"),
+                    on=rotor),
+            "<b>Mode shape</b>",
+            control("mode_rpm", slider, "mode-shape speed (rpm)", min(10000.0, max_rpm), 0.0,
+                    max_rpm, 100.0, ".0f", on=mode),
+            control("mode", int_slider, "mode (1 = lowest)", 1, 1, N_MODES, on=mode),
+        ], layout=widgets.Layout(flex="0 0 auto", width="31em"))
         self.disc_info = widgets.HTML()
         self.criticals_table = widgets.HTML()
         self.comparison_table = widgets.HTML()
@@ -142,18 +115,6 @@ class GyroscopicApp(App):
         self.mode_2d_figure = FigureWidget(mode_shape_2d_figure(self.modal_result,
                                                                    self._mode_index()))
         self._render_text()
-
-        for control in (self.overhang, self.disc_diameter, self.disc_width, self.stiffness,
-                        self.max_rpm, self.orders):
-            control.observe(self._on_rotor, names="value")
-        for control in (self.mode_rpm, self.mode):
-            control.observe(self._on_mode, names="value")
-
-        controls = widgets.VBox([
-            widgets.HTML("<b>Rotor</b>"), self.overhang, self.disc_diameter, self.disc_width,
-            self.stiffness, widgets.HTML("<b>Campbell diagram</b>"), self.max_rpm, self.orders,
-            widgets.HTML("<b>Mode shape</b>"), self.mode_rpm, self.mode,
-        ], layout=widgets.Layout(flex="0 0 auto", width="31em"))
         info = widgets.VBox([self.disc_info, self.criticals_table],
                             layout=widgets.Layout(flex="1 1 auto", min_width="20em"))
         self.widget = widgets.VBox([
@@ -184,14 +145,18 @@ class GyroscopicApp(App):
         """(rotor, orders, cache) for the controls, validated; nothing is stored."""
         orders = parse_orders(self.orders.value)
         overhang, diameter, width = self._geometry()
-        rotor = overhung_rotor(overhang, diameter, width, float(self.stiffness.value))
+        rotor = overhung_rotor_any_overhang(overhang, diameter, width,
+                                            float(self.stiffness.value))
         key = (overhang, diameter, width)
         cache = self._cache
         if cache.get("key") != key:  # what does not depend on the bearings
-            disc = rotor.discs[0]
-            cache = dict(key=key, closed_form=closed_form(overhang, disc),
-                         cantilever=cantilever_fe(overhang, disc),
-                         rigid=overhung_rotor(overhang, diameter, width, rigid_bearings=True))
+            shaft = rotor.shaft[-1]  # the overhang's section
+            cache = dict(key=key,
+                         closed_form=overhung_disc(overhang, shaft.outer_diameter, diameter,
+                                                   width),
+                         cantilever=cantilever_fe(overhang, rotor.discs[0], shaft),
+                         rigid=overhung_rotor_any_overhang(overhang, diameter, width,
+                                                           rigid_bearings=True))
         return rotor, orders, cache
 
     def _set_rotor(self, rotor, orders, cache):
@@ -206,17 +171,9 @@ class GyroscopicApp(App):
         cache = self._cache
         if cache.get("reference_speeds") is None or not np.array_equal(
                 cache["reference_speeds"], speeds):
-            roots = [cache["closed_form"].frequencies(s) for s in speeds]
-            k = 2  # the quartic has two forward and two backward roots
-
-            def column(i):
-                out = np.full((speeds.size, k), np.nan)
-                for j, r in enumerate(roots):
-                    out[j, : min(k, r[i].size)] = r[i][:k] / (2.0 * math.pi)
-                return out
-
+            forward_hz, backward_hz = cache["closed_form"].frequencies_hz(speeds)
             cache["reference"] = dict(name="closed form (cantilever)",
-                                      forward_hz=column(0), backward_hz=column(1))
+                                      forward_hz=forward_hz, backward_hz=backward_hz)
             cache["reference_speeds"] = speeds
         self.result = result
         self.campbell_seconds = elapsed
@@ -228,10 +185,8 @@ class GyroscopicApp(App):
         speed = rpm(self.mode_rpm.value)
         self.modal_result = modal(self.rotor, speed, N_MODES)
         # the first forward/backward pair of four models at this speed (Hz)
-        ref = self._cache["closed_form"]
-        fw, bw = ref.frequencies(speed)
-        rows = {"closed": (fw[0] / (2 * math.pi) if fw.size else math.nan,
-                           bw[0] / (2 * math.pi) if bw.size else math.nan)}
+        fw, bw = self._cache["closed_form"].frequencies_hz(speed)
+        rows = {"closed": (float(fw[0, 0]), float(bw[0, 0]))}
         for name, rotor, n in (("cantilever", self._cache["cantilever"], None),
                                ("rigid", self._cache["rigid"], N_MODES)):
             m = modal(rotor, speed, n)
@@ -255,12 +210,12 @@ class GyroscopicApp(App):
 
     # --- callbacks -----------------------------------------------------------------------
     def _on_rotor(self, change):
-        if self._loading:
+        if self.is_quiet:
             return
         self._guarded(self._update_rotor)
 
     def _on_mode(self, change):
-        if self._loading:
+        if self.is_quiet:
             return
         self._guarded(self._update_mode)
 
@@ -270,11 +225,8 @@ class GyroscopicApp(App):
         # once. The rotor is validated before anything is stored or drawn.
         with single_threaded_blas():
             self._set_rotor(*self._new_rotor())
-            self._loading = True
-            try:  # the mode-shape speed follows the speed range
+            with self.quiet():  # the mode-shape speed follows the speed range
                 self.mode_rpm.max = self.max_rpm.value
-            finally:
-                self._loading = False
             self._compute_mode()
         self._draw_mode()
         with single_threaded_blas():

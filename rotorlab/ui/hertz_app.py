@@ -12,7 +12,16 @@ from ..materials import Material
 from ..plotting import hertz_figure
 from ..units import N_PER_M15_TO_N_PER_MM15
 from ._base import App
-from ._controls import dropdown, int_slider, log_slider, slider, table_html
+from ._controls import (
+    build_panel,
+    control,
+    dropdown,
+    int_slider,
+    log_slider,
+    slider,
+    table_html,
+    toggle,
+)
 from ._figure import FigureWidget
 
 _CUSTOM = "custom (edited)"
@@ -28,44 +37,37 @@ class HertzContactApp(App):
     def __init__(self, name: str = "6206", load: float = 500.0):
         super().__init__()
         start = bearing(name)
-        self._loading = False
-        self.choice = dropdown("bearing", catalogue() + [_CUSTOM], name)
-        self.n_balls = int_slider("number of balls Z", start.n_balls, 3, 40)
-        self.ball_diameter = slider("ball diameter D (mm)", start.ball_diameter * 1e3, 1.0, 50.0,
-                                    0.01, ".2f")
-        self.pitch_diameter = slider("pitch diameter dₘ (mm)", start.pitch_diameter * 1e3, 5.0,
-                                     300.0, 0.1, ".1f")
-        self.inner_conformity = slider("inner conformity fᵢ = rᵢ/D", start.inner_conformity,
-                                       0.501, 0.600, 0.001, ".3f")
-        self.outer_conformity = slider("outer conformity fₒ = rₒ/D", start.outer_conformity,
-                                       0.501, 0.600, 0.001, ".3f")
-        self.contact_angle = slider("contact angle α (°)", math.degrees(start.contact_angle),
-                                    0.0, 45.0, 0.5, ".1f")
-        self.youngs = slider("Young's modulus E (GPa)", start.material.youngs_modulus * 1e-9,
-                             50.0, 450.0, 1.0, ".0f")
-        self.poisson = slider("Poisson ratio ν", start.material.poisson_ratio, 0.0, 0.49, 0.01,
-                              ".2f")
-        self.load = log_slider("ball load W (N)", load, 0.0, 5.0, 0.01, ".4g")
-        self.method = widgets.ToggleButtons(options=[("exact", "exact"),
-                                                     ("Brewe–Hamrock", "brewe-hamrock")],
-                                            value="exact", description="plots use",
-                                            style={"description_width": "15em"})
+        geometry = "_on_geometry"
         self.table = widgets.HTML()
+        controls = build_panel(self, [
+            control("choice", dropdown, "bearing", catalogue() + [_CUSTOM], name,
+                    on="_on_choice"),
+            control("n_balls", int_slider, "number of balls Z", start.n_balls, 3, 40,
+                    on=geometry),
+            control("ball_diameter", slider, "ball diameter D (mm)", start.ball_diameter * 1e3,
+                    1.0, 50.0, 0.01, ".2f", on=geometry),
+            control("pitch_diameter", slider, "pitch diameter dₘ (mm)",
+                    start.pitch_diameter * 1e3, 5.0, 300.0, 0.1, ".1f", on=geometry),
+            control("inner_conformity", slider, "inner conformity fᵢ = rᵢ/D",
+                    start.inner_conformity, 0.501, 0.600, 0.001, ".3f", on=geometry),
+            control("outer_conformity", slider, "outer conformity fₒ = rₒ/D",
+                    start.outer_conformity, 0.501, 0.600, 0.001, ".3f", on=geometry),
+            control("contact_angle", slider, "contact angle α (°)",
+                    math.degrees(start.contact_angle), 0.0, 45.0, 0.5, ".1f", on=geometry),
+            control("youngs", slider, "Young's modulus E (GPa)",
+                    start.material.youngs_modulus * 1e-9, 50.0, 450.0, 1.0, ".0f", on=geometry),
+            control("poisson", slider, "Poisson ratio ν", start.material.poisson_ratio, 0.0,
+                    0.49, 0.01, ".2f", on=geometry),
+            control("load", log_slider, "ball load W (N)", load, 0.0, 5.0, 0.01, ".4g",
+                    on="_on_change"),
+            control("method", toggle, "plots use",
+                    [("exact", "exact"), ("Brewe–Hamrock", "brewe-hamrock")], "exact",
+                    on="_on_change"),
+        ])
         self.bearing: BallBearing = start
         inner, outer = self._contacts(start)
         self.figure = FigureWidget(hertz_figure(inner, outer, load))
         self._render_table(inner, outer, load)
-
-        self._geometry_controls = [self.n_balls, self.ball_diameter, self.pitch_diameter,
-                                   self.inner_conformity, self.outer_conformity,
-                                   self.contact_angle, self.youngs, self.poisson]
-        for control in self._geometry_controls:
-            control.observe(self._on_geometry, names="value")
-        self.load.observe(self._on_change, names="value")
-        self.method.observe(self._on_change, names="value")
-        self.choice.observe(self._on_choice, names="value")
-
-        controls = widgets.VBox([self.choice, *self._geometry_controls, self.load, self.method])
         self.widget = widgets.VBox([
             widgets.HTML(f"<h3 style='margin:4px 0'>{self.title}</h3>"),
             widgets.HBox([controls, self.table]),
@@ -109,14 +111,13 @@ class HertzContactApp(App):
 
     # --- callbacks -----------------------------------------------------------------------
     def _on_choice(self, change):
-        if change["new"] == _CUSTOM or self._loading:
+        if change["new"] == _CUSTOM or self.is_quiet:
             return
         self._guarded(self._load_catalogue, change["new"])
 
     def _load_catalogue(self, name: str):
         b = bearing(name)
-        self._loading = True
-        try:
+        with self.quiet():
             self.n_balls.value = b.n_balls
             self.ball_diameter.value = b.ball_diameter * 1e3
             self.pitch_diameter.value = b.pitch_diameter * 1e3
@@ -125,12 +126,10 @@ class HertzContactApp(App):
             self.contact_angle.value = math.degrees(b.contact_angle)
             self.youngs.value = b.material.youngs_modulus * 1e-9
             self.poisson.value = b.material.poisson_ratio
-        finally:
-            self._loading = False
         self._set_bearing(replace(b, clearance=0.0))
 
     def _on_geometry(self, change):
-        if self._loading:
+        if self.is_quiet:
             return
         self._guarded(self._edit)
 
@@ -144,11 +143,8 @@ class HertzContactApp(App):
             if self.last_error is not None:
                 self._redraw()
             return
-        self._loading = True
-        try:
+        with self.quiet():
             self.choice.value = _CUSTOM
-        finally:
-            self._loading = False
         self._set_bearing(b)
 
     def _on_change(self, change):

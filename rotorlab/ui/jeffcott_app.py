@@ -18,7 +18,18 @@ from ..plotting.jeffcott import (
 from ..rotor.jeffcott import JeffcottRotor, shaft_stiffness_at, support_stiffness_at
 from ..units import rad_s_to_hz, rpm, to_rpm
 from ._base import App
-from ._controls import _LAYOUT, _STYLE, log_slider, slider, table_html
+from ._controls import (
+    _LAYOUT,
+    _STYLE,
+    Row,
+    build_panel,
+    checkbox,
+    control,
+    log_slider,
+    slider,
+    table_html,
+    toggle,
+)
 from ._figure import FigureWidget
 
 _N_SPEEDS = 600
@@ -35,34 +46,42 @@ class JeffcottApp(App):
 
     def __init__(self):
         super().__init__()
-        self.position = slider("disc position a/L (fraction of the span)", 0.5, 0.0, 1.0, 0.01,
-                               ".2f")
-        self.span = slider("bearing span L (mm)", 500.0, 100.0, 2000.0, 10.0, ".0f")
-        self.diameter = slider("shaft diameter d (mm)", 30.0, 5.0, 100.0, 0.5, ".1f")
-        self.mass = slider("disc mass m (kg)", 10.0, 0.0, 100.0, 0.5, ".1f")
-        self.eccentricity = log_slider("eccentricity e (µm)", 100.0, 0.0, 3.0, 0.02, ".3g")
-        self.damping_ratio = slider("damping ratio ζ (rigid bearings)", 0.02, 0.0, 0.3, 0.005,
-                                    ".3f")
-        self.kx = log_slider("bearing stiffness kₓ, each (N/m)", 5e6, 5.0, 10.0, 0.05, ".3g")
-        self.ky = log_slider("bearing stiffness kᵧ, each (N/m)", 5e7, 5.0, 10.0, 0.05, ".3g")
-        self.rigid = widgets.Checkbox(value=False, description="rigid bearings (k = ∞)",
-                                      style=_STYLE, layout=widgets.Layout(**_LAYOUT))
-        self.speed_range = widgets.FloatRangeSlider(
-            value=(0.0, 12000.0), min=0.0, max=30000.0, step=100.0,
-            description="speed range (rpm)", readout_format=".0f", continuous_update=True,
-            style=_STYLE, layout=widgets.Layout(**_LAYOUT))
-        self.log = widgets.Checkbox(value=False, description="log scale (amplitude, force)",
-                                    style=_STYLE, layout=widgets.Layout(**_LAYOUT))
-        self.unit = widgets.ToggleButtons(options=[("µm", "µm"), ("multiples of e", "e")],
-                                          value="µm", description="amplitude in",
-                                          style={"description_width": "15em"})
-        self.orbit_rpm = slider("orbit at speed (rpm)", 4900.0, 0.0, 30000.0, 10.0, ".0f")
-        self.play = widgets.Play(value=0, min=0, max=_FRAMES - 1, step=1, interval=50,
-                                 description="animate the orbit", show_repeat=True,
-                                 repeat=True)
+        change = "_on_change"
         self.frame_info = widgets.HTML()
         self.table = widgets.HTML()
-
+        controls = build_panel(self, [
+            "<b>Rotor</b> (steel shaft, E = 200 GPa, massless; disc as a point mass)",
+            control("position", slider, "disc position a/L (fraction of the span)", 0.5, 0.0,
+                    1.0, 0.01, ".2f", on=change),
+            control("span", slider, "bearing span L (mm)", 500.0, 100.0, 2000.0, 10.0, ".0f",
+                    on=change),
+            control("diameter", slider, "shaft diameter d (mm)", 30.0, 5.0, 100.0, 0.5, ".1f",
+                    on=change),
+            control("mass", slider, "disc mass m (kg)", 10.0, 0.0, 100.0, 0.5, ".1f", on=change),
+            control("eccentricity", log_slider, "eccentricity e (µm)", 100.0, 0.0, 3.0, 0.02,
+                    ".3g", on=change),
+            control("damping_ratio", slider, "damping ratio ζ (rigid bearings)", 0.02, 0.0, 0.3,
+                    0.005, ".3f", on=change),
+            "<b>Bearings</b> (two equal ones, one at each end)",
+            control("rigid", checkbox, "rigid bearings (k = ∞)", on=change),
+            control("kx", log_slider, "bearing stiffness kₓ, each (N/m)", 5e6, 5.0, 10.0, 0.05,
+                    ".3g", on=change),
+            control("ky", log_slider, "bearing stiffness kᵧ, each (N/m)", 5e7, 5.0, 10.0, 0.05,
+                    ".3g", on=change),
+            "<b>Plots</b>",
+            control("speed_range", widgets.FloatRangeSlider, value=(0.0, 12000.0), min=0.0,
+                    max=30000.0, step=100.0, description="speed range (rpm)",
+                    readout_format=".0f", continuous_update=True, style=_STYLE,
+                    layout=widgets.Layout(**_LAYOUT), on=change),
+            control("log", checkbox, "log scale (amplitude, force)", on=change),
+            control("unit", toggle, "amplitude in", [("µm", "µm"), ("multiples of e", "e")],
+                    "µm", on=change),
+            control("orbit_rpm", slider, "orbit at speed (rpm)", 4900.0, 0.0, 30000.0, 10.0,
+                    ".0f", on=change),
+            Row(control("play", widgets.Play, value=0, min=0, max=_FRAMES - 1, step=1,
+                        interval=50, description="animate the orbit", show_repeat=True,
+                        repeat=True, on="_on_frame"), self.frame_info),
+        ])
         self.rotor = self._rotor_from_controls()
         self.speeds = self._speeds(self.rotor)
         self.response = FigureWidget(jeffcott_response_figure(
@@ -71,27 +90,7 @@ class JeffcottApp(App):
         self.orbit.layout.width = 520
         self._render_table()
         self._render_frame_info()
-
-        self._model_controls = [self.position, self.span, self.diameter, self.mass,
-                                self.eccentricity, self.damping_ratio, self.kx, self.ky,
-                                self.rigid, self.speed_range, self.log, self.unit,
-                                self.orbit_rpm]
-        for control in self._model_controls:
-            control.observe(self._on_change, names="value")
-        self.play.observe(self._on_frame, names="value")
         self._sync_rigid()
-
-        controls = widgets.VBox([
-            widgets.HTML("<b>Rotor</b> (steel shaft, E = 200 GPa, massless; disc as a point "
-                         "mass)"),
-            self.position, self.span, self.diameter, self.mass, self.eccentricity,
-            self.damping_ratio,
-            widgets.HTML("<b>Bearings</b> (two equal ones, one at each end)"),
-            self.rigid, self.kx, self.ky,
-            widgets.HTML("<b>Plots</b>"),
-            self.speed_range, self.log, self.unit, self.orbit_rpm,
-            widgets.HBox([self.play, self.frame_info]),
-        ])
         self.widget = widgets.VBox([
             widgets.HTML(f"<h3 style='margin:4px 0'>{self.title}</h3>"),
             widgets.HBox([controls, self.orbit]),

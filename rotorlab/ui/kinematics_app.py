@@ -12,7 +12,7 @@ from ..bearing.kinematics import bearing_frequencies, defect_lines, kinematic_st
 from ..plotting import bearing_schematic, defect_lines_figure
 from ..units import rpm
 from ._base import App
-from ._controls import dropdown, int_slider, slider, table_html
+from ._controls import Row, build_panel, control, dropdown, int_slider, slider, table_html
 from ._figure import FigureWidget
 
 _DEFECTS = [("outer race", "outer"), ("inner race", "inner"), ("ball", "ball"),
@@ -33,34 +33,30 @@ class BearingKinematicsApp(App):
         super().__init__()
         b = bearing(name)
         self.bearing = b
-        self.choice = dropdown("bearing", catalogue(), name)
-        self.inner_rpm = slider("inner-ring speed (rpm)", inner_rpm, -3000.0, 3000.0, 10.0, ".0f")
-        self.outer_rpm = slider("outer-ring speed (rpm)", outer_rpm, -3000.0, 3000.0, 10.0, ".0f")
-        self.contact_angle = slider("contact angle α (°)", math.degrees(b.contact_angle), 0.0,
-                                    45.0, 0.5, ".1f")
-        self.defect = dropdown("defect", _DEFECTS, "outer")
-        self.harmonics = int_slider("harmonics", 3, 1, 10)
-        self.sidebands = int_slider("sidebands each side", 2, 0, 5)
-        self.play = widgets.Play(value=0, min=0, max=3600, step=1, interval=60,
-                                 description="animate", show_repeat=True)
+        change = "_on_change"
         self.frame_info = widgets.HTML()
         self.table = widgets.HTML()
-
+        controls = build_panel(self, [
+            control("choice", dropdown, "bearing", catalogue(), name, on="_on_choice"),
+            control("inner_rpm", slider, "inner-ring speed (rpm)", inner_rpm, -3000.0, 3000.0,
+                    10.0, ".0f", on=change),
+            control("outer_rpm", slider, "outer-ring speed (rpm)", outer_rpm, -3000.0, 3000.0,
+                    10.0, ".0f", on=change),
+            control("contact_angle", slider, "contact angle α (°)",
+                    math.degrees(b.contact_angle), 0.0, 45.0, 0.5, ".1f", on=change),
+            control("defect", dropdown, "defect", _DEFECTS, "outer", on=change),
+            control("harmonics", int_slider, "harmonics", 3, 1, 10, on=change),
+            control("sidebands", int_slider, "sidebands each side", 2, 0, 5, on=change),
+            Row(control("play", widgets.Play, value=0, min=0, max=3600, step=1, interval=60,
+                        description="animate", show_repeat=True, on="_on_frame"),
+                self.frame_info),
+            self.table,
+        ])
         self.freqs = self._frequencies()
         self.schematic = FigureWidget(
             bearing_schematic(b, kinematic_state(self.freqs, 0.0), defect=self.defect.value))
         self.lines_figure = FigureWidget(defect_lines_figure(self.freqs, self._lines()))
         self._render_table()
-
-        for control in (self.inner_rpm, self.outer_rpm, self.contact_angle, self.defect,
-                        self.harmonics, self.sidebands):
-            control.observe(self._on_change, names="value")
-        self.choice.observe(self._on_choice, names="value")
-        self.play.observe(self._on_frame, names="value")
-
-        controls = widgets.VBox([self.choice, self.inner_rpm, self.outer_rpm, self.contact_angle,
-                                 self.defect, self.harmonics, self.sidebands,
-                                 widgets.HBox([self.play, self.frame_info]), self.table])
         self.widget = widgets.VBox([
             widgets.HTML(f"<h3 style='margin:4px 0'>{self.title}</h3>"),
             widgets.HBox([controls, self.schematic]),

@@ -12,114 +12,50 @@ import ipywidgets as widgets
 import numpy as np
 
 from ..bearing import BallBearing, bearing, catalogue, load_distribution
-from ..bearing.stiffness import (
-    BearingStiffness,
-    ClearanceSweep,
-    bearing_stiffness,
-    clearance_sweep,
-)
+from ..bearing.stiffness import clearance_sweep, stiffness_over_pitch, zero_round_off
 from ..plotting.load import (
     load_distribution_figure,
-    load_zone_half_angle,
     stiffness_figure,
     varying_compliance_figure,
 )
 from ._base import App
-from ._controls import dropdown, slider, table_html
+from ._controls import build_panel, control, dropdown, slider, table_html
 from ._figure import FigureWidget
 
 #: clearance range of the slider and of the varying-compliance curve, µm (diametral)
 CLEARANCE_RANGE_UM = (-20.0, 80.0)
 #: spacing of the varying-compliance curve, µm
 CLEARANCE_STEP_UM = 2.5
-#: cage positions sampled over half a ball pitch for each point of the curve (see
-#: :func:`rotorlab.bearing.clearance_sweep`)
+#: cage positions sampled over half a ball pitch for each point of the curve and for the
+#: current clearance (see :func:`rotorlab.bearing.clearance_sweep`: a few nm below the
+#: full-pitch :func:`rotorlab.varying_compliance` near the clearances where its extremes
+#: swap, about 1 % of the curve's scale)
 N_OFFSETS = 3
 #: cage angles over one pitch for the stiffness-vs-cage-angle curve
 N_STIFFNESS_ANGLES = 20
-_CACHE_SIZE = 48
-_LOAD_ANGLE = -0.5 * math.pi  # the reference load direction of the sweep (any gives the same)
+#: results kept per cache (curves, stiffnesses, peak-to-peaks): the bearings and loads a
+#: user goes back and forth between
+CACHE_SIZE = 48
+#: the load direction the stiffness and the curves are computed for (rad): the bearing is
+#: axisymmetric but for the balls, so any direction gives the same curve, and the stiffness
+#: for another is this one turned (:meth:`rotorlab.bearing.BearingStiffness.rotated`)
+REFERENCE_LOAD_ANGLE = -0.5 * math.pi
 
 
-def peak_to_peak_at(b: BallBearing, radial_load: float, axial_load: float = 0.0, *,
-                    n_offsets: int = N_OFFSETS) -> tuple[float, int, int]:
-    """Peak-to-peak (m) of the inner ring's quasi-static motion along a constant load as the
-    balls roll, and the fewest and most loaded balls over a pitch: one point of
-    :func:`rotorlab.bearing.clearance_sweep` (``n_offsets`` cage positions over half a pitch;
-    a few nm below the full-pitch :func:`rotorlab.varying_compliance` near the clearances
-    where its extremes swap, about 1 % of the curve's scale with the default 3)."""
-    s = clearance_sweep(b, radial_load, [b.clearance], axial_load=axial_load,
-                        load_angle=_LOAD_ANGLE, n_offsets=n_offsets)
-    return float(s.peak_to_peak[0]), int(s.n_loaded[0, 0]), int(s.n_loaded[0, 1])
+class _LRUCache(OrderedDict):
+    """The ``maxsize`` results used last, by key (UI state: one per app instance)."""
 
+    def __init__(self, maxsize: int = CACHE_SIZE):
+        super().__init__()
+        self.maxsize = maxsize
 
-def compliance_sweep(b: BallBearing, radial_load: float, axial_load: float = 0.0,
-                     clearances=None, *, n_offsets: int = N_OFFSETS) -> ClearanceSweep:
-    """:func:`rotorlab.bearing.clearance_sweep` of ``b`` over ``clearances`` (m; default the
-    app's range): the varying-compliance curve. The app calls it through this name once per
-    bearing and load (the tests count the calls)."""
-    if clearances is None:
-        lo, hi = CLEARANCE_RANGE_UM
-        clearances = np.arange(lo, hi + 0.5 * CLEARANCE_STEP_UM, CLEARANCE_STEP_UM) * 1e-6
-    return clearance_sweep(b, radial_load, clearances, axial_load=axial_load,
-                           load_angle=_LOAD_ANGLE, n_offsets=n_offsets)
-
-
-def pitch_stiffness(b: BallBearing, radial_load: float, axial_load: float = 0.0, *,
-                    n_angles: int = N_STIFFNESS_ANGLES) -> BearingStiffness:
-    """:func:`rotorlab.bearing_stiffness` of ``b`` under the load along the reference
-    direction, at its ``n_angles`` cage angles over a pitch, with the equilibria solved
-    together (:func:`rotorlab.bearing.clearance_sweep` at ``b``'s clearance): the same
-    numbers for the cost of about one."""
-    pitch = 2.0 * math.pi / b.n_balls
-    angles = pitch * np.arange(n_angles) / n_angles
-    s = clearance_sweep(b, radial_load, [b.clearance], axial_load=axial_load,
-                        load_angle=_LOAD_ANGLE, cage_offsets=angles - _LOAD_ANGLE)
-    if not s.loaded.any():  # no stiffness: the library says why
-        return bearing_stiffness(b, radial_load, axial_load=axial_load, load_angle=_LOAD_ANGLE,
-                                 n_angles=n_angles)
-    mats = s.stiffness[0]
-    load = np.array([radial_load * math.cos(_LOAD_ANGLE), radial_load * math.sin(_LOAD_ANGLE),
-                     axial_load])
-    return BearingStiffness(b, load, False, mats[0, :2, :2].copy(), mats[0], None, angles,
-                            mats[:, :2, :2], s.displacements[0])
-
-
-def rotated_stiffness(bs: BearingStiffness, angle: float) -> BearingStiffness:
-    """``bs`` (computed for a load along some direction) for the same load turned by ``angle``
-    (rad) about the bearing axis. The bearing is axisymmetric but for the ball positions, so
-    turning the load and the cage angles together turns the stiffness with them:
-    K(θ + angle, ψ + angle) = R K(θ, ψ) Rᵀ exactly. This makes a change of load direction
-    cost no new equilibria."""
-    c, s = math.cos(angle), math.sin(angle)
-    r3 = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-    r2 = r3[:2, :2]
-
-    def turn2(m):
-        return r2 @ m @ r2.T
-
-    load = r3 @ bs.load
-    return replace(bs, load=load, radial=turn2(bs.radial), matrix=r3 @ bs.matrix @ r3.T,
-                   tilt=None, cage_angles=bs.cage_angles + angle,
-                   radial_vs_angle=np.einsum("ij,njk,lk->nil", r2, bs.radial_vs_angle, r2),
-                   displacements=bs.displacements @ r3.T)
-
-
-def _clean(k):
-    """A stiffness matrix with round-off (|k_ij| < 1e-9 of its largest term) set to 0."""
-    k = np.array(k, dtype=float)
-    k[np.abs(k) < 1e-9 * np.abs(k).max()] = 0.0
-    return k
-
-
-class _LRU(OrderedDict):
     def get_or(self, key, make):
         if key in self:
             self.move_to_end(key)
             return self[key]
         value = make()
         self[key] = value
-        if len(self) > _CACHE_SIZE:
+        if len(self) > self.maxsize:
             self.popitem(last=False)
         return value
 
@@ -163,21 +99,30 @@ class LoadDistributionApp(App):
                  clearance_um: float | None = None):
         super().__init__()
         self.base = bearing(name)
-        self._loading = False
-        self._sweeps: _LRU = _LRU()
-        self._stiffness: _LRU = _LRU()
-        self._ptp: _LRU = _LRU()
+        # the results that do not depend on the clearance slider, the load direction or
+        # the cage angle, kept for the bearings and loads seen last
+        self._sweeps = _LRUCache()
+        self._stiffness = _LRUCache()
+        self._ptp = _LRUCache()
         lo, hi = CLEARANCE_RANGE_UM
         c0 = self.base.clearance * 1e6 if clearance_um is None else clearance_um
-        self.choice = dropdown("bearing", catalogue(), name)
-        self.clearance = slider("clearance P<sub>d</sub> (µm)", c0, lo, hi, 0.5, ".1f")
-        self.radial = slider("radial load F<sub>r</sub> (N)", radial_load, 0.0, 10000.0, 10.0,
-                             ".0f")
-        self.axial = slider("axial load F<sub>a</sub> (N)", 0.0, 0.0, 5000.0, 10.0, ".0f")
-        self.load_angle = slider("load direction (° from +x)", -90.0, -180.0, 180.0, 1.0, ".0f")
-        self.cage_angle = slider("cage angle ψ<sub>c</sub> (°)", 0.0, 0.0, 360.0, 0.5, ".1f")
-        for s in (self.clearance, self.radial, self.axial, self.cage_angle):
-            s.description_allow_html = True
+        change = "_on_change"
+        controls = build_panel(self, [
+            control("choice", dropdown, "bearing", catalogue(), name, on="_on_choice"),
+            control("clearance", slider, "clearance P<sub>d</sub> (µm)", c0, lo, hi, 0.5, ".1f",
+                    on=change),
+            control("radial", slider, "radial load F<sub>r</sub> (N)", radial_load, 0.0,
+                    10000.0, 10.0, ".0f", on=change),
+            control("axial", slider, "axial load F<sub>a</sub> (N)", 0.0, 0.0, 5000.0, 10.0,
+                    ".0f", on=change),
+            control("load_angle", slider, "load direction (° from +x)", -90.0, -180.0, 180.0,
+                    1.0, ".0f", on=change),
+            control("cage_angle", slider, "cage angle ψ<sub>c</sub> (°)", 0.0, 0.0, 360.0, 0.5,
+                    ".1f", on=change),
+            widgets.HTML("<small>P<sub>d</sub>: diametral clearance, negative = preload. "
+                         "Loads act on the inner ring; rigid rings, Hertz contacts.</small>",
+                         layout=widgets.Layout(width="30em")),
+        ])
         self.table = widgets.HTML()
         self.sweep_info = widgets.HTML()
         #: why the varying-compliance curve zig-zags, beside it
@@ -194,18 +139,6 @@ class LoadDistributionApp(App):
         self.state = state
         self._render_text(state)
 
-        for control in (self.clearance, self.radial, self.axial, self.load_angle,
-                        self.cage_angle):
-            control.observe(self._on_change, names="value")
-        self.choice.observe(self._on_choice, names="value")
-
-        controls = widgets.VBox([
-            self.choice, self.clearance, self.radial, self.axial, self.load_angle,
-            self.cage_angle,
-            widgets.HTML("<small>P<sub>d</sub>: diametral clearance, negative = preload. "
-                         "Loads act on the inner ring; rigid rings, Hertz contacts.</small>",
-                         layout=widgets.Layout(width="30em")),
-        ])
         self.widget = widgets.VBox([
             widgets.HTML(f"<h3 style='margin:4px 0'>{self.title}</h3>"),
             widgets.HBox([controls, self.table]),
@@ -233,15 +166,32 @@ class LoadDistributionApp(App):
         ld = load_distribution(b, fr, axial_load=fa, load_angle=theta, cage_angle=psi_c)
         # the stiffness over a pitch for the load along the reference direction, turned to
         # the chosen one: a change of load direction needs no new equilibria
-        bs_ref = self._stiffness.get_or((b, fr, fa), lambda: pitch_stiffness(b, fr, fa))
-        bs = rotated_stiffness(bs_ref, theta - _LOAD_ANGLE)
-        ptp = self._ptp.get_or((b, fr, fa), lambda: peak_to_peak_at(b, fr, fa))
+        bs_ref = self._stiffness.get_or((b, fr, fa), lambda: stiffness_over_pitch(
+            b, fr, axial_load=fa, load_angle=REFERENCE_LOAD_ANGLE, n_angles=N_STIFFNESS_ANGLES))
+        bs = bs_ref.rotated(theta - REFERENCE_LOAD_ANGLE)
+        ptp = self._ptp.get_or((b, fr, fa), lambda: self._peak_to_peak(b, fr, fa))
         # the curve depends on the bearing and the load, not on the clearance chosen, the
         # load direction or the cage angle; its equilibria are solved together (about 20 ms,
         # so it follows a load drag at once)
         key = self._sweep_key(b, fr, fa)
-        sweep = self._sweeps.get_or(key, lambda: compliance_sweep(b, fr, fa))
+        sweep = self._sweeps.get_or(key, lambda: clearance_sweep(
+            b, fr, self.curve_clearances(), axial_load=fa, load_angle=REFERENCE_LOAD_ANGLE,
+            n_offsets=N_OFFSETS))
         return dict(b=b, ld=ld, bs=bs, ptp=ptp, sweep=sweep, key=key)
+
+    @staticmethod
+    def curve_clearances() -> np.ndarray:
+        """The clearances of the varying-compliance curve, m: the slider's range."""
+        lo, hi = CLEARANCE_RANGE_UM
+        return np.arange(lo, hi + 0.5 * CLEARANCE_STEP_UM, CLEARANCE_STEP_UM) * 1e-6
+
+    @staticmethod
+    def _peak_to_peak(b: BallBearing, fr: float, fa: float) -> tuple[float, int, int]:
+        """(peak-to-peak along the load (m), fewest and most loaded balls) at ``b``'s own
+        clearance: one point of the curve."""
+        point = clearance_sweep(b, fr, [b.clearance], axial_load=fa,
+                                load_angle=REFERENCE_LOAD_ANGLE, n_offsets=N_OFFSETS)
+        return float(point.peak_to_peak[0]), int(point.n_loaded[0, 0]), int(point.n_loaded[0, 1])
 
     @staticmethod
     def _sweep_key(b: BallBearing, fr: float, fa: float):
@@ -253,17 +203,14 @@ class LoadDistributionApp(App):
 
     def _load_catalogue(self, name: str):
         b = bearing(name)
-        self._loading = True
-        try:
+        with self.quiet():
             self.clearance.value = min(max(b.clearance * 1e6, self.clearance.min),
                                        self.clearance.max)
-        finally:
-            self._loading = False
         self.base = b
         self._redraw()
 
     def _on_change(self, change):
-        if self._loading:
+        if self.is_quiet:
             return
         self._guarded(self._redraw)
 
@@ -289,12 +236,12 @@ class LoadDistributionApp(App):
     def _render_text(self, state):
         b, ld, bs = state["b"], state["ld"], state["bs"]
         fr, fa = float(np.hypot(*ld.load[:2])), float(ld.load[2])
-        k = _clean(ld.stiffness[:2, :2] * 1e-6)
-        mean = _clean(bs.radial_vs_angle.mean(axis=0) * 1e-6)
+        k = zero_round_off(ld.stiffness[:2, :2] * 1e-6)
+        mean = zero_round_off(bs.mean_radial * 1e-6)
         kyy = bs.radial_vs_angle[:, 1, 1] * 1e-6
         i_max = int(np.argmax(ld.loads))
         eps = ld.load_distribution_factor
-        stribeck = f"{b.n_balls * ld.max_ball_load / fr:.3f}" if fr > 0 else "–"
+        stribeck = f"{ld.stribeck_number:.3f}" if fr > 0 else "–"
         direction = math.degrees(math.atan2(ld.displacement[1], ld.displacement[0]))
         ptp, n_min, n_max = state["ptp"]
         rows = [
@@ -307,7 +254,7 @@ class LoadDistributionApp(App):
             ["load-distribution factor ε = ½(1 − P<sub>d</sub>/2δ<sub>r</sub>)",
              (f"{eps:.4g}" if math.isfinite(eps) else "–")
              + (" (radial theory: ignores F<sub>a</sub>)" if fa > 0 else "")],
-            ["load zone ±ψ<sub>l</sub>", f"±{math.degrees(load_zone_half_angle(ld)):.1f}°"],
+            ["load zone ±ψ<sub>l</sub>", f"±{math.degrees(ld.load_zone_half_angle):.1f}°"],
             ["ring displacement δ<sub>r</sub>",
              f"{ld.radial_displacement * 1e6:.3f} µm towards {direction:.1f}° "
              f"(δ<sub>z</sub> = {ld.displacement[2] * 1e6:.3f} µm)"],

@@ -14,7 +14,7 @@ and the colour range only redraws.
 The progress bar follows the integration (``simulate_rotor(progress=…)`` reports the
 fraction done about forty times a run), then the analysis and the figures. The motor's 11×
 excitation seen in the measured spectra (thesis §6.3) can be switched on:
-:func:`rotorlab.examples.rig_motor`, a force along the belt at the belt ratio (its 20 N at
+:func:`rotorlab.rig.rig_motor`, a force along the belt at the belt ratio (its 20 N at
 1200 rpm is an assumption; the thesis does not measure it).
 """
 
@@ -30,13 +30,6 @@ import numpy as np
 
 from .. import _validate as v
 from ..bearing import bearing
-from ..examples import (
-    RIG_FITTED,
-    rig_motor,
-    rig_unbalance,
-    thesis_rig,
-    thesis_rig_for_simulation,
-)
 from ..linear import campbell
 from ..plotting.runup import (
     order_cut_figure,
@@ -44,11 +37,12 @@ from ..plotting.runup import (
     runup_spectra_figure,
     stft_campbell_figure,
 )
+from ..rig import rig_motor, rig_unbalance, thesis_rig_for_simulation
 from ..signal.runup_analysis import runup_analysis
 from ..sim import Spall, runup, simulate_rotor
 from ..units import rpm
-from ._base import FIRST_RUN_MODES, App, preparing_placeholder
-from ._controls import _LAYOUT, _STYLE, dropdown, slider
+from ._base import FIRST_RUN_MODES, App, RunControls, preparing_placeholder
+from ._controls import _LAYOUT, build_panel, control, dropdown, released_slider, toggle
 from ._figure import FigureWidget
 
 FS = 5000.0  # Hz: the simulation's sampling rate (0–400 Hz analysed; orders ≤ 20 at 1200 rpm)
@@ -63,25 +57,21 @@ SEGMENTS = (("512 (0.10 s, 9.8 Hz)", 512), ("1024 (0.20 s, 4.9 Hz)", 1024),
 SPALL = dict(width=1.0e-3, depth=10e-6, angle=1.5 * math.pi)
 #: Where each stage starts on the progress bar (per cent): the integration fills 0–80 %.
 _STAGE_PERCENT = {0: 0, 1: 80, 2: 90, 3: 100}
-_BUSY_STYLE = ("color:#7a4b00;background:#fff4e0;border-left:4px solid #f0a020;"
-               "padding:4px 10px;font-family:system-ui,sans-serif;")
-_compiled = False  # the simulation kernel has run in this process (compiled or loaded)
 
 
 @functools.cache
 def _rig():
-    """(rotor, housings, nodes) for the simulation, and the linear model of the same rig
-    (bearings linearised at their static loads, housings, pulley, belt)."""
-    rotor, housings, nodes = thesis_rig_for_simulation()  # the updated rig, RIG_FITTED
-    linear, _, _ = thesis_rig("improved", **RIG_FITTED)
-    return rotor, housings, nodes, linear
+    """(rotor, nodes) of the updated rig (RIG_FITTED): one rotor, simulated on its ball
+    bearings and housings, and linearised (bearings at their static loads) for the
+    Campbell diagram."""
+    return thesis_rig_for_simulation()
 
 
 @functools.cache
 def _campbell(top_rpm: float):
     """Natural frequencies of the linear rig from 0 to ``top_rpm`` (25 speeds)."""
-    linear = _rig()[3]
-    return campbell(linear, np.linspace(0.0, rpm(top_rpm), 25), n_modes=6)
+    rotor, _ = _rig()
+    return campbell(rotor, np.linspace(0.0, rpm(top_rpm), 25), n_modes=6)
 
 
 class RunupApp(App):
@@ -90,6 +80,9 @@ class RunupApp(App):
     order cuts and a fixed-rate against an order spectrum."""
 
     title = "Run-up and order tracking"
+    #: The simulation kernel has run in this process (compiled, or loaded from numba's
+    #: cache): knowledge of the process, shared by every app in it, hence on the class.
+    kernel_ready = False
 
     def __init__(self, *, first_run: str = "now"):
         """``first_run="now"`` simulates the defaults before the app is returned (notebooks,
@@ -98,38 +91,15 @@ class RunupApp(App):
         Voilà app: the page shows at once, even while numba compiles on a new machine)."""
         super().__init__()
         v.choice("first_run", first_run, FIRST_RUN_MODES)
-        self.unbalance = widgets.ToggleButtons(options=UNBALANCES, value=0.030,
-                                               description="unbalance mass", style=_STYLE)
-        self.top_speed = widgets.ToggleButtons(options=TOP_SPEEDS, value=1200.0,
-                                               description="run up to", style=_STYLE)
-        self.runup_time = widgets.ToggleButtons(options=RUNUP_TIMES, value=10.0,
-                                                description="run-up time", style=_STYLE)
-        self.defect = widgets.Checkbox(value=False, indent=False,
-                                       description="outer-race spall in bearing B",
-                                       layout=widgets.Layout(**_LAYOUT))
-        self.motor = widgets.Checkbox(value=False, indent=False,
-                                      description="motor order (≈11×) through the belt",
-                                      layout=widgets.Layout(**_LAYOUT))
-        self.housing = widgets.ToggleButtons(options=(("A (pulley end)", "A"),
-                                                      ("B (disc end)", "B")), value="B",
-                                             description="sensor on housing", style=_STYLE)
-        self.direction = widgets.ToggleButtons(options=("vertical", "horizontal"),
-                                               value="vertical", description="direction",
-                                               style=_STYLE)
-        self.segment = dropdown("STFT segment (samples)", SEGMENTS, 2048)
-        self.colour_range = slider("colour range (dB)", 60.0, 20.0, 100.0, 5.0, ".0f")
-        self.colour_range.continuous_update = False
-        self.run_button = widgets.Button(description="Run", icon="play", button_style="primary",
-                                         tooltip="simulate the run-up with these settings")
-        self.progress = widgets.IntProgress(value=0, min=0, max=100,
-                                            layout=widgets.Layout(width="12em"))
-        self.busy = widgets.HTML(value="", layout=widgets.Layout(min_height="1.6em"))
-        self.running = False
+        self.run_controls = RunControls("simulate the run-up with these settings")
+        self.run_button = self.run_controls.button
+        self.progress = self.run_controls.progress
+        self.busy = self.run_controls.busy
+        self.run_button.on_click(lambda _: self.run())
         self.runs = 0
         self.timings: dict[str, float] = {}
         self.sim = None
         self._sim_settings = None
-
         self.result = None
         self.campbell_figure = self.order_map_figure = self.cut_figure = None
         self.spectra_figure = None
@@ -138,32 +108,40 @@ class RunupApp(App):
             "(a few seconds; the first time on a new machine also ~10–30 s to compile it). "
             "The controls can be set meanwhile.")])
 
-        for control in (self.unbalance, self.top_speed, self.runup_time, self.defect,
-                        self.motor):
-            control.observe(self._on_simulation_input, names="value")
-        for control in (self.housing, self.direction, self.segment):
-            control.observe(self._on_analysis_input, names="value")
-        self.colour_range.observe(self._on_display_input, names="value")
-        self.run_button.on_click(lambda _: self.run())
-
-        controls = widgets.VBox([
-            widgets.HTML("<b>Run-up</b> (thesis rig, 0 → top speed, linear in time; "
-                         "needs <b>Run</b>)"),
-            self.unbalance, self.top_speed, self.runup_time, self.defect, self.motor,
-            widgets.HTML("<b>Analysis</b> (of the last run, at once)"),
-            self.housing, self.direction, self.segment, self.colour_range,
+        # a change of the run-up needs a new simulation (Run); one of the analysis, only a
+        # new analysis of the last record (at once)
+        simulation, analysis = "_on_simulation_input", "_on_analysis_input"
+        controls = build_panel(self, [
+            "<b>Run-up</b> (thesis rig, 0 → top speed, linear in time; needs <b>Run</b>)",
+            control("unbalance", toggle, "unbalance mass", UNBALANCES, 0.030, on=simulation),
+            control("top_speed", toggle, "run up to", TOP_SPEEDS, 1200.0, on=simulation),
+            control("runup_time", toggle, "run-up time", RUNUP_TIMES, 10.0, on=simulation),
+            control("defect", widgets.Checkbox, value=False, indent=False,
+                    description="outer-race spall in bearing B",
+                    layout=widgets.Layout(**_LAYOUT), on=simulation),
+            control("motor", widgets.Checkbox, value=False, indent=False,
+                    description="motor order (≈11×) through the belt",
+                    layout=widgets.Layout(**_LAYOUT), on=simulation),
+            "<b>Analysis</b> (of the last run, at once)",
+            control("housing", toggle, "sensor on housing",
+                    (("A (pulley end)", "A"), ("B (disc end)", "B")), "B", on=analysis),
+            control("direction", toggle, "direction", ("vertical", "horizontal"), "vertical",
+                    on=analysis),
+            control("segment", dropdown, "STFT segment (samples)", SEGMENTS, 2048, on=analysis),
+            control("colour_range", released_slider, "colour range (dB)", 60.0, 20.0, 100.0,
+                    5.0, ".0f", on="_on_display_input"),
         ])
         self.widget = widgets.VBox([
             widgets.HTML(f"<h3 style='margin:4px 0'>{self.title}</h3>"),
             controls,
-            widgets.HBox([self.run_button, self.progress, self.busy]),
+            self.run_controls.row(),
             self.status,
             self.figures,
         ])
         if first_run == "now":
             self._first_run()  # the defaults: an error here is a bug, not input
         else:
-            self._start("preparing the simulation…")
+            self.run_controls.start("preparing the simulation…")
             self._run_in_background(self._first_run)
 
     # --- settings ------------------------------------------------------------------------
@@ -177,32 +155,14 @@ class RunupApp(App):
         return (text + (", outer-race spall in B" if defect else "")
                 + (", motor order" if motor else ""))
 
-    # --- progress ------------------------------------------------------------------------
     def _stage(self, n: int, text: str) -> None:
-        self.progress.value = _STAGE_PERCENT[n]
-        self.busy.value = (f'<div class="rotorlab-busy" style="{_BUSY_STYLE}">⏳ '
-                           f"{html.escape(text)}</div>")
-
-    def _start(self, text: str) -> None:
-        self.running = True
-        self.run_button.disabled = True
-        self.run_button.description = "Running…"
-        self.run_button.icon = "hourglass-half"
-        self.progress.bar_style = "info"
-        self._stage(0, text)
-
-    def _finish(self) -> None:
-        self.running = False
-        self.busy.value = ""
-        self.run_button.disabled = False
-        self.run_button.description = "Run"
-        self.run_button.icon = "play"
+        self.run_controls.stage(_STAGE_PERCENT[n], text)
 
     # --- the computation -----------------------------------------------------------------
     def _first_run(self):
         """Simulate and analyse the defaults and put the figures up (new FigureWidgets, so
         a page that connects later still gets them whole)."""
-        self._start("the first run")
+        self.run_controls.start("the first run")
         try:
             self._simulate()
             self._stage(2, "analysing")
@@ -212,37 +172,33 @@ class RunupApp(App):
                 stft_campbell_figure, order_map_figure, order_cut_figure,
                 runup_spectra_figure)]
         except BaseException:
-            self.progress.bar_style = "danger"
+            self.run_controls.finish("danger")
             raise
-        finally:
-            self._finish()
+        self.run_controls.finish("success")
         self.result = result
         (self.campbell_figure, self.order_map_figure, self.cut_figure,
          self.spectra_figure) = figures
         self.figures.children = figures
-        self.progress.value = self.progress.max
-        self.progress.bar_style = "success"
         self._show_info(self._done_text())
 
     def _simulate(self):
         """Simulate the run-up with the current settings into ``self.sim``."""
-        global _compiled
         settings = self._settings()
         mass, top, duration, defect, motor = settings
-        rotor, housings, nodes, _ = _rig()
+        rotor, nodes = _rig()
         text = f"simulating {self._label(settings)} at {FS / 1e3:g} kHz"
-        if not _compiled:
+        if not RunupApp.kernel_ready:
             text = "compiling (first run only, ~10 s; cached afterwards)… then " + text
         self._stage(0, text)
         defects = ({nodes["bearing_b"]: [Spall("outer", SPALL["width"], SPALL["depth"],
                                                angle=SPALL["angle"])]} if defect else None)
         t0 = time.perf_counter()
         sim = simulate_rotor(rotor, runup(0.0, rpm(top), duration), fs=FS,
-                             unbalance=[rig_unbalance(mass, nodes)], housings=housings,
+                             unbalance=[rig_unbalance(mass, nodes)],
                              defects=defects, motor=rig_motor() if motor else None,
                              progress=self._on_simulation_progress)
         self.timings = {"simulation": time.perf_counter() - t0}
-        _compiled = True
+        RunupApp.kernel_ready = True
         self.sim, self._sim_settings = sim, settings
         self._stage(1, "simulated")
         return sim
@@ -289,20 +245,16 @@ class RunupApp(App):
             self._guarded(self._first_run)
             return self.result
         start = time.perf_counter()
-        self._start("starting")
+        self.run_controls.start("starting")
         drawn = None
         try:
             result = self._guarded(self._simulate_and_analyse)
             if result is not None:
                 self._stage(2, "drawing")
                 drawn = self._guarded(self._draw, result)
-            if drawn is not None:
-                self.progress.value = self.progress.max
-                self.progress.bar_style = "success"
         finally:
-            self._finish()
+            self.run_controls.finish("danger" if drawn is None else "success")
         if drawn is None:
-            self.progress.bar_style = "danger"
             return None
         self.timings["total"] = time.perf_counter() - start
         self.result = result

@@ -14,9 +14,13 @@ import warnings
 import ipywidgets as widgets
 import numpy as np
 
-from .. import examples
+from .. import rig
 from .._blas import single_threaded_blas
-from ..examples import (
+from ..linear import campbell, modal, torsional_modes
+from ..linear.updating import bending_frequencies, bending_modes
+from ..plotting.rig import errors_percent, mark_torsion, support_models_figure
+from ..plotting.rotor import campbell_figure, mode_shape_figure
+from ..rig import (
     RIG_BELT_RATIO,
     RIG_BOUNDS,
     RIG_PARAMETERS,
@@ -25,13 +29,9 @@ from ..examples import (
     THESIS_MODES,
     thesis_rig,
 )
-from ..linear import campbell, modal, torsional_modes
-from ..linear.updating import bending_frequencies
-from ..plotting.rig import errors_percent, mark_torsion, support_models_figure
-from ..plotting.rotor import campbell_figure, mode_shape_figure
 from ..units import rpm
 from ._base import App
-from ._controls import dropdown, log_slider, table_html
+from ._controls import Row, build_panel, control, dropdown, log_slider, table_html
 from ._figure import FigureWidget
 
 #: Campbell grid: 0–1500 rpm (the thesis ran up to 1200 rpm) in 31 speeds, the 4 lowest
@@ -58,50 +58,6 @@ _LABELS = {
 }
 
 
-def _pair_rotated(shapes: np.ndarray, i: int, n_nodes: int) -> np.ndarray:
-    """Rotate the degenerate pair (i, i+1) of an isotropic rotor at rest so that mode i moves
-    along x only and mode i+1 along y only (any combination of a degenerate pair is a
-    mode); each normalised to a largest translation of 1."""
-    pair = shapes[:, i:i + 2]
-    out = shapes.copy()
-    for k, (drop, keep) in enumerate(((1, 0), (0, 1))):  # H: no y; V: no x
-        part = pair[drop:4 * n_nodes:4]  # the translation that must vanish
-        _, _, vh = np.linalg.svd(part)
-        s = pair @ vh[-1].conj()
-        trans = s[keep:4 * n_nodes:4]
-        out[:, i + k] = s / trans[np.argmax(np.abs(trans))]
-    return out
-
-
-def lateral_modes(result):
-    """(result', indices): the indices in ``result`` (a ModalResult at rest) of the four
-    lateral modes of THESIS_MODES (1st H, 1st V, 2nd H, 2nd V), classified as
-    :func:`rotorlab.linear.updating.bending_frequencies` does, and a result whose degenerate
-    pairs are turned so that the horizontal mode moves along x and the vertical along y."""
-    freqs = result.frequencies_hz
-    n = result.rotor.n_nodes
-    shapes = result.shapes
-    horizontal, vertical = [], []
-    i = 0
-    while i < freqs.size and (len(horizontal) < 2 or len(vertical) < 2):
-        if i + 1 < freqs.size and abs(freqs[i + 1] - freqs[i]) <= 1e-6 * freqs[i]:
-            shapes = _pair_rotated(shapes, i, n)
-            horizontal.append(i)
-            vertical.append(i + 1)
-            i += 2
-            continue
-        ux, uy = result.translations(i)
-        (horizontal if np.sum(np.abs(ux) ** 2) >= np.sum(np.abs(uy) ** 2)
-         else vertical).append(i)
-        i += 1
-    if len(horizontal) < 2 or len(vertical) < 2:
-        raise ValueError("not enough bending modes in each direction among the modes solved")
-    from dataclasses import replace
-
-    return (replace(result, shapes=shapes),
-            (horizontal[0], vertical[0], horizontal[1], vertical[1]))
-
-
 class RigState:
     """Everything shown for one support model: the rotor, its five frequencies (Hz, order of
     THESIS_MODES), the modes at rest, the lateral-mode indices and the Campbell diagram."""
@@ -114,7 +70,12 @@ class RigState:
         self.variant, self.parameters, self.rotor, self.nodes = variant, parameters, rotor, nodes
         self.frequencies_hz = np.array([horizontal[0], vertical[0], t, horizontal[1],
                                         vertical[1]])
-        self.modal, self.lateral = lateral_modes(at_rest)
+        # the lateral modes of THESIS_MODES (1st H, 1st V, 2nd H, 2nd V), degenerate pairs
+        # turned so that the horizontal mode moves along x and the vertical along y
+        bending = bending_modes(at_rest)
+        self.modal = bending.result
+        self.lateral = (bending.horizontal[0], bending.vertical[0], bending.horizontal[1],
+                        bending.vertical[1])
         self.campbell = campbell(rotor, rpm(np.linspace(0.0, MAX_RPM, N_SPEEDS)), N_MODES,
                                  orders=ORDERS)
 
@@ -132,7 +93,7 @@ def _fmt_pct(x: float) -> str:
 class SupportModelsApp(App):
     """The thesis rig on four support models. Choose the model; for the improved one tune the
     housing, belt and tilt stiffness by hand (log sliders within the physical bounds of
-    :data:`rotorlab.examples.RIG_BOUNDS`) or fit them to the measured frequencies (thesis
+    :data:`rotorlab.rig.RIG_BOUNDS`) or fit them to the measured frequencies (thesis
     Table 6.1) by least squares; see the table of the five modes of every model against the
     measurements and the thesis's own predictions, the mode shapes at rest and the Campbell
     diagram to 1500 rpm."""
@@ -141,7 +102,6 @@ class SupportModelsApp(App):
 
     def __init__(self, variant: str = "improved", **parameters):
         super().__init__()
-        self._loading = False
         if variant not in RIG_VARIANTS:
             raise ValueError(f"variant={variant!r}: choose one of {RIG_VARIANTS}")
         unknown = set(parameters) - set(RIG_PARAMETERS)
@@ -149,25 +109,23 @@ class SupportModelsApp(App):
             raise ValueError(f"unknown rig parameters {sorted(unknown)}; "
                              f"known: {sorted(RIG_PARAMETERS)}")
         start = {**RIG_PARAMETERS, **parameters}
-        self.variant = dropdown("support model", [(_LABELS[v], v) for v in RIG_VARIANTS],
-                                variant)
-        self.sliders = {}
-        for name, label in _SLIDERS:
-            low, high = RIG_BOUNDS[name]
-            value = float(start[name])
-            if not low <= value <= high:
-                raise ValueError(f"{name}={value:.4g}: it must lie within RIG_BOUNDS "
-                                 f"[{low:.3g}, {high:.3g}]")
-            s = log_slider(label, value, math.log10(low), math.log10(high), 0.02, ".3g")
-            s.continuous_update = False  # one recompute per release (~70 ms each)
-            self.sliders[name] = s
-        self.fit_button = widgets.Button(description="Fit to the measurements",
-                                         button_style="primary", icon="crosshairs",
-                                         layout=widgets.Layout(width="16em"))
-        self.reset_button = widgets.Button(description="Starting guess",
-                                           layout=widgets.Layout(width="10em"))
-        self.mode = dropdown("mode shape", [(THESIS_MODES[j], k) for k, j in enumerate(LATERAL)],
-                             0)
+        self.sliders = {name: self._parameter_slider(name, label, float(start[name]))
+                        for name, label in _SLIDERS}
+        controls = build_panel(self, [
+            "<b>Support model</b>",
+            control("variant", dropdown, "support model",
+                    [(_LABELS[v], v) for v in RIG_VARIANTS], variant, on="_on_change"),
+            "<b>Improved model: parameters</b>",
+            *self.sliders.values(),
+            Row(control("fit_button", widgets.Button, description="Fit to the measurements",
+                        button_style="primary", icon="crosshairs",
+                        layout=widgets.Layout(width="16em"), click="_on_fit"),
+                control("reset_button", widgets.Button, description="Starting guess",
+                        layout=widgets.Layout(width="10em"), click="_on_reset")),
+            "<b>Mode shape</b>",
+            control("mode", dropdown, "mode shape",
+                    [(THESIS_MODES[j], k) for k, j in enumerate(LATERAL)], 0, on="_on_mode"),
+        ], layout=widgets.Layout(flex="0 0 auto", width="31em"))
         self.comparison = widgets.HTML()
         self.fit_report = widgets.HTML(
             "<p style='margin:4px 0;font-size:90%'>The fit adjusts the four parameters of the "
@@ -184,20 +142,6 @@ class SupportModelsApp(App):
         self.mode_figure = FigureWidget(mode_shape_figure(self.state.modal, self._mode_index()))
         self._render_text()
         self._sync_enabled()
-
-        self.variant.observe(self._on_change, names="value")
-        for s in self.sliders.values():
-            s.observe(self._on_change, names="value")
-        self.mode.observe(self._on_mode, names="value")
-        self.fit_button.on_click(self._on_fit)
-        self.reset_button.on_click(self._on_reset)
-
-        controls = widgets.VBox([
-            widgets.HTML("<b>Support model</b>"), self.variant,
-            widgets.HTML("<b>Improved model: parameters</b>"), *self.sliders.values(),
-            widgets.HBox([self.fit_button, self.reset_button]),
-            widgets.HTML("<b>Mode shape</b>"), self.mode,
-        ], layout=widgets.Layout(flex="0 0 auto", width="31em"))
         info = widgets.VBox([self.comparison, self.fit_report],
                             layout=widgets.Layout(flex="1 1 auto", min_width="22em"))
         self.widget = widgets.VBox([
@@ -209,6 +153,17 @@ class SupportModelsApp(App):
             self.campbell_caption,
             self.mode_figure,
         ])
+
+    def _parameter_slider(self, name: str, label: str, value: float):
+        """The log slider of one improved-model parameter over its bounds (RIG_BOUNDS)."""
+        low, high = RIG_BOUNDS[name]
+        if not low <= value <= high:
+            raise ValueError(f"{name}={value:.4g}: it must lie within RIG_BOUNDS "
+                             f"[{low:.3g}, {high:.3g}]")
+        s = log_slider(label, value, math.log10(low), math.log10(high), 0.02, ".3g")
+        s.continuous_update = False  # one recompute per release (~70 ms each)
+        s.observe(self._on_change, names="value")
+        return s
 
     # --- computation ---------------------------------------------------------------------
     def parameters(self) -> dict:
@@ -247,12 +202,12 @@ class SupportModelsApp(App):
 
     # --- callbacks -----------------------------------------------------------------------
     def _on_change(self, change):
-        if self._loading:
+        if self.is_quiet:
             return
         self._guarded(self._update)
 
     def _on_mode(self, change):
-        if self._loading:
+        if self.is_quiet:
             return
         self._guarded(self._draw_mode)
 
@@ -280,13 +235,10 @@ class SupportModelsApp(App):
 
     def _set_parameters(self, values: dict):
         """Move the sliders to ``values`` without a recompute per slider."""
-        self._loading = True
-        try:
+        with self.quiet():
             for name, value in values.items():
                 self.sliders[name].value = float(value)
             self.variant.value = "improved"
-        finally:
-            self._loading = False
 
     def _on_reset(self, _button):
         self._set_parameters(RIG_PARAMETERS)
@@ -304,7 +256,7 @@ class SupportModelsApp(App):
             t0 = time.perf_counter()
             with warnings.catch_warnings(record=True) as caught, single_threaded_blas():
                 warnings.simplefilter("always")
-                result = examples.fit_thesis_rig(initial=self._clipped(self.parameters()))
+                result = rig.fit_thesis_rig(initial=self._clipped(self.parameters()))
             seconds = time.perf_counter() - t0
         finally:
             self.fit_button.disabled = False

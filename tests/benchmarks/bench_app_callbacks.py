@@ -106,6 +106,7 @@ def _load_rows(repeat: int, number: int) -> list[dict]:
 
     import rotorlab as rl
     from rotorlab.bearing import clearance_sweep
+    from rotorlab.bearing.stiffness import stiffness_over_pitch
     from rotorlab.ui import LoadDistributionApp
     from rotorlab.ui import load_app as la
 
@@ -188,7 +189,9 @@ def _load_rows(repeat: int, number: int) -> list[dict]:
         )
     )
     # the stiffness over a pitch the same way: 20 cage angles solved together
-    t_pitch = timeit_best(lambda: la.pitch_stiffness(b, 1000.0), repeat, number)
+    t_pitch = timeit_best(
+        lambda: stiffness_over_pitch(b, 1000.0, n_angles=la.N_STIFFNESS_ANGLES), repeat, number
+    )
     t_each = timeit_best(
         lambda: rl.bearing_stiffness(b, 1000.0, n_angles=la.N_STIFFNESS_ANGLES), repeat, 1
     )
@@ -206,6 +209,7 @@ def _load_rows(repeat: int, number: int) -> list[dict]:
 
 
 def _linear_rows(repeat: int, number: int) -> list[dict]:
+    from rotorlab.examples import overhung_rotor_any_overhang
     from rotorlab.linear import campbell
     from rotorlab.ui import GyroscopicApp, SupportModelsApp
     from rotorlab.ui import gyroscopic_app as ga
@@ -213,7 +217,7 @@ def _linear_rows(repeat: int, number: int) -> list[dict]:
 
     rows = []
     gyro = GyroscopicApp()
-    rotor = ga.overhung_rotor(0.15, 0.25, 0.02, 1.3e8)
+    rotor = overhung_rotor_any_overhang(0.15, 0.25, 0.02, 1.3e8)
     speeds = gyro._speeds()
     t_app = timeit_best(_fresh(gyro.stiffness, 1e8, 1.05), repeat, number)
     t_bare = timeit_best(

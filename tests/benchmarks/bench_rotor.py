@@ -8,7 +8,7 @@ from __future__ import annotations
 from _harness import row, timeit_best
 
 import rotorlab as rl
-from rotorlab import examples
+from rotorlab import rig
 from rotorlab.sim import Spall, runup, simulate_rotor
 
 DURATION = 10.0
@@ -16,8 +16,8 @@ FS = 5000.0
 
 
 def main(quick: bool = False) -> list[dict]:
-    rotor, housings, nodes = examples.thesis_rig_for_simulation()
-    kwargs = dict(fs=FS, housings=housings, unbalance=[examples.rig_unbalance(0.066, nodes)],
+    rotor, nodes = rig.thesis_rig_for_simulation()
+    kwargs = dict(fs=FS, unbalance=[rig.rig_unbalance(0.066, nodes)],
                   defects={nodes["bearing_b"]: [Spall("outer", 1.5e-3, 20e-6)]})
     simulate_rotor(rotor, runup(0.0, rl.rpm(1200.0), 0.05), **kwargs)  # compile / cache
     profile = runup(0.0, rl.rpm(1200.0), DURATION)
