@@ -3,12 +3,14 @@ limits, step convergence, spectral content of healthy and damaged bearings, bad 
 
 import warnings
 
+import numba
 import numpy as np
 import pytest
 
 import rotorlab as rl
 from rotorlab import Housing
-from rotorlab.sim import Spall, Waviness, runup, simulate_bearing
+from rotorlab.sim import Spall, Waviness, _bearing_kernel, _integrate, runup, simulate_bearing
+from rotorlab.sim.pack import pack_bearing, pack_housing, pack_journal, pack_motion, pack_profile
 
 from . import naive
 
@@ -52,13 +54,53 @@ def test_kernel_matches_naive_twin():
     np.testing.assert_allclose(sim.ball_forces[:, -1], forces, rtol=1e-9, atol=1e-9)
 
 
+def test_adaptive_right_hand_side_matches_naive_twin():
+    # the right-hand side dopri5 integrates (its shaft angle is the state's own, which
+    # the twin takes from the profile: set it so) with everything switched on, at states
+    # scattered around the loaded equilibrium
+    spalls = [Spall("outer", 1.5e-3, 20e-6, angle=-1.7), Spall("inner", 1e-3, 10e-6, angle=0.3),
+              Spall("ball", 0.8e-3, 10e-6, angle=1.0)]
+    wav = [Waviness("outer", (3, 9), (0.2e-6, 0.1e-6), (0.1, 0.7))]
+    housing = Housing(3.0, 2e8, 1e8, 300.0, 200.0)
+    profile = runup(50.0, 150.0, 0.01)
+    journal = pack_journal(mass=1.0, damping=5.0, stiffness=1e5, load=(0.0, -400.0),
+                           unbalance=1e-4, unbalance_phase=0.4)
+    bearing = pack_bearing(B, contact_damping=200.0, slip=0.02, cage_angle=0.0,
+                           housing=pack_housing(housing))
+    model = naive_model(B, load=(0.0, -400.0), me=1e-4, phase=0.4, c=5.0, k=1e5,
+                        spalls=spalls, waviness=wav, housing=(3.0, 2e8, 1e8, 300.0, 200.0),
+                        tp=profile.times, wp=profile.speeds, slip=0.02)
+    rng = np.random.default_rng(11)
+    ds, q = np.empty(9), np.empty(B.n_balls)
+    loaded = 0
+    for t in rng.uniform(0.0, 0.02, 20):
+        state = np.r_[rng.normal(0.0, 1e-5, 2) + [0.0, -2.5e-5], rng.normal(0.0, 1e-2, 2),
+                      rng.normal(0.0, 2e-6, 2), rng.normal(0.0, 1e-3, 2),
+                      naive.shaft_angle(t, profile.times, profile.speeds)]
+        _bearing_kernel.rhs(t, state, journal, bearing, pack_profile(B, spalls, wav),
+                 pack_motion(profile), ds, q)
+        ref, forces = naive.derivative(t, state, model)
+        np.testing.assert_allclose(ds, ref, rtol=1e-12, atol=1e-12 * np.abs(ref).max())
+        np.testing.assert_allclose(q, forces, rtol=1e-12, atol=1e-9)
+        loaded += np.count_nonzero(q)
+    assert loaded > 20  # the balls do push
+
+
+def test_dormand_prince_tableau_meets_its_order_conditions():
+    # Hairer, Nørsett & Wanner, Table 5.2: each stage's time is its row sum, the 5th-order
+    # weights integrate t⁰ … t⁴ exactly (Σ b c^k = 1/(k+1)), the embedded 4th-order ones
+    # t⁰ … t³, and the last stage is the 5th-order solution (first same as last)
+    a, c = _integrate.DOPRI_A, _integrate.DOPRI_C
+    np.testing.assert_allclose(a.sum(axis=1), c, atol=1e-15)
+    for b, order in ((_integrate.DOPRI_B5, 5), (_integrate.DOPRI_B4, 4)):
+        for k in range(order):
+            assert np.sum(b * c**k) == pytest.approx(1.0 / (k + 1), abs=1e-14), (order, k)
+    np.testing.assert_array_equal(a[6], _integrate.DOPRI_B5[:6])
+
+
 def test_packed_structures_have_one_numba_type_whatever_the_input_types():
     # numba types a structure's fields by their values: an int where a float belongs would
     # compile every kernel again (and fill the cache) instead of failing
-    import numba
-
-    from rotorlab.sim.pack import pack_bearing, pack_housing, pack_journal, pack_profile
-
     def packed(number):
         return (pack_journal(mass=number(1), damping=number(0), stiffness=number(0),
                              load=(number(0), number(-500)), unbalance=number(0),

@@ -1,7 +1,9 @@
 """What every time-simulation kernel shares: the prescribed shaft motion, the force of a
 mass turning with it, and the pieces of the integrators (RK4 stages, the Dormand–Prince
-tableau and step control). Plain arrays and scalars in (docs/architecture.md); the slow
-obvious twins are in ``tests/naive.py``.
+tableau and step control). Plain arrays, scalars and the structures of
+:mod:`rotorlab.sim._params` in (docs/architecture.md). The slow obvious twins are in
+``tests/naive.py`` (``speed``, ``shaft_angle``, ``rotating_force``, ``rk4``); the
+Dormand–Prince tableau is checked against its order conditions in ``tests/test_sim.py``.
 
 The shaft speed is prescribed, piecewise linear in time (:class:`~rotorlab.sim._params.
 ShaftMotion`), so the shaft angle is never integrated: θ(t) = θ₀ + ∫₀ᵗ ω dt is exact at
