@@ -250,7 +250,7 @@ def _secant_start(rotor, supports, indices, links, extra, asm, position):
 
     secant = {i: 1e8 for i in indices}  # N/m, the order of a small bearing's stiffness
     q_trial = None
-    for it in range(SECANT_STEPS):
+    for _ in range(SECANT_STEPS):
         trial = list(supports)
         for i in indices:
             s = supports[i]
@@ -275,9 +275,7 @@ def _secant_start(rotor, supports, indices, links, extra, asm, position):
             ld = load_distribution(supports[i].bearing, magnitude,
                                    load_angle=float(np.arctan2(load[1], load[0])))
             new = magnitude / ld.radial_displacement if ld.radial_displacement > 0 else 1e8
-            # relaxed (geometric mean) from the fifth step on, against the swing a stiff belt
-            # causes; with SECANT_STEPS = 3 every step is a plain one
-            secant[i] = new if it < 4 else math.sqrt(secant[i] * new)
+            secant[i] = new
     q = np.zeros(len(asm.free))
     for trial_dof, value in enumerate(q_trial.full_solution):
         k = position.get(int(to_full[trial_dof]))

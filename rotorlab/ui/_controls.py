@@ -6,7 +6,7 @@ out, so that an app's ``__init__`` reads as its layout."""
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import ipywidgets as widgets
 
@@ -106,14 +106,11 @@ def control(name: str, factory: Callable[..., widgets.Widget], *args, on: str | 
     return Control(name, lambda: factory(*args, **kwargs), on, click)
 
 
-@dataclass(frozen=True)
 class Row:
     """Controls (or headings, or other widgets) side by side."""
 
-    items: tuple = field(default_factory=tuple)
-
     def __init__(self, *items):
-        object.__setattr__(self, "items", items)
+        self.items = items
 
 
 def build_panel(app, items, layout: widgets.Layout | None = None) -> widgets.VBox:
