@@ -207,6 +207,7 @@ _GALLERY_PAGE = """<!DOCTYPE html>
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <title>{title}</title>
+<link rel="icon" href="data:,">
 <base href="{render_url}">
 <style>
   body {{ font-family: system-ui, -apple-system, "Segoe UI", sans-serif; color: #222;

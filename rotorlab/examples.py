@@ -5,7 +5,7 @@ from __future__ import annotations
 from . import _validate as v
 from .bearing import BallBearing, bearing
 from .materials import Material
-from .rotor import Disc, JeffcottRotor, LinearBearing, OverhungDisc, Rotor, ShaftSection
+from .rotor import Disc, JeffcottRotor, Joint, LinearBearing, OverhungDisc, Rotor, ShaftSection
 from .rotor.materials import SHAFT_STEEL
 
 
@@ -123,20 +123,24 @@ BENCH_STEEL = Material(youngs_modulus=211e9, poisson_ratio=0.3, density=7810.0,
                        name="steel (ROSS comparison)")
 
 
-def overhung_rotor(n_elements: int = 20, bearing_stiffness: float = 1e8,
+def overhung_rotor(n_elements: int | None = 20, bearing_stiffness: float = 1e8,
                    bearing_damping: float = 100.0, disc_diameter: float = 0.25,
-                   disc_width: float = 0.02, overhang: float = 0.15) -> Rotor:
+                   disc_width: float = 0.02, overhang: float = 0.15, *,
+                   rigid_bearings: bool = False) -> Rotor:
     """The rotor of the ROSS comparison: a steel shaft on two bearings with an overhung disc.
 
     A 30 mm shaft of :data:`BENCH_STEEL`, 0.35 m + ``overhang`` long (500 mm by default), on
     two bearings 300 mm apart (at 50 and 350 mm) with a rigid steel disc (Ø250 × 20 mm by
     default) ``overhang`` beyond the second bearing at the shaft's end. The mesh puts nodes at
-    the bearings.
+    the bearings and the disc: ``n_elements`` equal elements over the whole shaft, or, with
+    ``n_elements=None``, elements of about 25 mm in each span, which fits any overhang (the
+    gyroscopic app's slider) and with the default overhang is the 20-element mesh.
 
     Parameters
     ----------
-    n_elements : int, optional
-        Shaft elements, in [1, 3000], such that nodes fall at 50 and 350 mm; default 20.
+    n_elements : int or None, optional
+        Shaft elements, in [1, 3000], such that nodes fall at 50 and 350 mm; None: about
+        25 mm per element in each span. Default 20.
     bearing_stiffness : float, optional
         Stiffness of each isotropic bearing, N/m, 0 or in [1e-15, 1e15]; default 1e8.
     bearing_damping : float, optional
@@ -146,7 +150,11 @@ def overhung_rotor(n_elements: int = 20, bearing_stiffness: float = 1e8,
     disc_width : float, optional
         m, in [1e-28, 100]; default 0.02.
     overhang : float, optional
-        Second bearing to the shaft's end (the disc), m, in [1e-28, 100]; default 0.15.
+        Second bearing to the shaft's end (the disc), m, in [1e-28, 100] (and at least the
+        1e-6 m of a shaft section); default 0.15.
+    rigid_bearings : bool, optional
+        Pinned joints instead of the bearings (translations fixed, tilts free), the
+        stiff-bearing limit; the bearing arguments are then unused. Default False.
 
     Returns
     -------
@@ -159,18 +167,32 @@ def overhung_rotor(n_elements: int = 20, bearing_stiffness: float = 1e8,
         If an argument is of the wrong type or outside its range, or no nodes fall at the
         bearings.
     """
-    n_elements = v.integer("n_elements", n_elements, 1, 3000)
     overhang = v.bounded("overhang", overhang, v.MAX_LENGTH, "m", kind="positive")
-    length = 0.35 + overhang
-    element = length / n_elements
-    n_b0, n_b1 = round(0.05 / element), round(0.35 / element)
-    if abs(n_b0 * element - 0.05) > 1e-9 or abs(n_b1 * element - 0.35) > 1e-9:
-        raise ValueError(f"n_elements={n_elements}: no nodes fall at the bearings 50 mm and "
-                         f"350 mm; choose a mesh whose element length divides both")
-    shaft = [ShaftSection(length, 0.03, material=BENCH_STEEL, n_elements=n_elements)]
-    disc = Disc.from_geometry(n_elements, disc_diameter, disc_width, 0.0, BENCH_STEEL)
-    supports = [LinearBearing(n_b0, bearing_stiffness, cxx=bearing_damping),
-                LinearBearing(n_b1, bearing_stiffness, cxx=bearing_damping)]
+    rigid_bearings = v.flag("rigid_bearings", rigid_bearings)
+    first, second = 0.05, 0.35  # bearing positions, m
+    lengths = (first, second - first, overhang)
+    if n_elements is None:
+        element = 0.025  # m: the element length of the 20 elements over 500 mm
+        counts = [max(1, round(length / element)) for length in lengths]
+    else:
+        n_elements = v.integer("n_elements", n_elements, 1, 3000)
+        element = (second + overhang) / n_elements
+        n_b0, n_b1 = round(first / element), round(second / element)
+        if (n_b0 == 0 or n_b1 >= n_elements or abs(n_b0 * element - first) > 1e-9
+                or abs(n_b1 * element - second) > 1e-9):
+            raise ValueError(f"n_elements={n_elements}: no nodes fall at the bearings 50 mm "
+                             f"and 350 mm; choose a mesh whose element length divides both")
+        counts = [n_b0, n_b1 - n_b0, n_elements - n_b1]
+    # one section per span (a uniform shaft: the matrices are those of one section)
+    shaft = [ShaftSection(length, 0.03, material=BENCH_STEEL, n_elements=n)
+             for length, n in zip(lengths, counts, strict=True)]
+    n_first, n_second = counts[0], counts[0] + counts[1]
+    disc = Disc.from_geometry(sum(counts), disc_diameter, disc_width, 0.0, BENCH_STEEL)
+    if rigid_bearings:
+        supports = [Joint("spherical", n_first), Joint("spherical", n_second)]
+    else:
+        supports = [LinearBearing(n_first, bearing_stiffness, cxx=bearing_damping),
+                    LinearBearing(n_second, bearing_stiffness, cxx=bearing_damping)]
     return Rotor(shaft, [disc], supports, name="overhung rotor")
 
 
@@ -207,61 +229,3 @@ def overhung_disc(length: float = 0.3, diameter: float = 0.03, disc_diameter: fl
     ei = BENCH_STEEL.youngs_modulus * math.pi * diameter**4 / 64.0
     d = Disc.from_geometry(0, disc_diameter, disc_width, 0.0, BENCH_STEEL)
     return OverhungDisc(length, ei, d.mass, d.polar_inertia, d.diametral_inertia)
-
-
-def overhung_rotor_any_overhang(overhang: float = 0.15, disc_diameter: float = 0.25,
-                                disc_width: float = 0.02, bearing_stiffness: float = 1e8, *,
-                                rigid_bearings: bool = False) -> Rotor:
-    """The rotor of :func:`overhung_rotor` without damping, meshed span by span.
-
-    Nodes fall on the bearings and on the disc for any overhang. A Ø30 mm shaft of
-    :data:`BENCH_STEEL` on two bearings at 50 and 350 mm, a rigid steel disc at its end
-    ``overhang`` beyond the second bearing; elements of about 25 mm, so with the default
-    overhang the mesh (and every matrix) is :func:`overhung_rotor`'s.
-
-    Parameters
-    ----------
-    overhang : float, optional
-        Second bearing to the disc, m, in [1e-28, 100] (and at least the 1e-6 m of a shaft
-        section); default 0.15.
-    disc_diameter, disc_width : float, optional
-        Of the disc, m, each in [1e-28, 100]; defaults 0.25 and 0.02.
-    bearing_stiffness : float, optional
-        Of each isotropic bearing, N/m, 0 or in [1e-15, 1e15] (0 leaves the rotor unsupported);
-        default 1e8.
-    rigid_bearings : bool, optional
-        Pinned joints instead of the bearings (translations fixed, tilts free), the
-        stiff-bearing limit; default False.
-
-    Returns
-    -------
-    Rotor
-        The disc at the last node, the bearings at the nodes 50 and 350 mm from the shaft's
-        left end.
-
-    Raises
-    ------
-    TypeError, ValueError
-        An argument of the wrong type or outside its range, named.
-    """
-    overhang = v.bounded("overhang", overhang, v.MAX_LENGTH, "m", kind="positive")
-    rigid_bearings = v.flag("rigid_bearings", rigid_bearings)
-    element = 0.025  # m: the element length of overhung_rotor()'s 20 elements over 500 mm
-    first, second = 0.05, 0.35  # bearing positions, m
-    spans = [(first, round(first / element)),
-             (second - first, round((second - first) / element)),
-             (overhang, max(1, round(overhang / element)))]
-    shaft = [ShaftSection(length, 0.03, material=BENCH_STEEL, n_elements=n)
-             for length, n in spans]
-    n_first = spans[0][1]
-    n_second = n_first + spans[1][1]
-    disc = Disc.from_geometry(n_second + spans[2][1], disc_diameter, disc_width, 0.0,
-                              BENCH_STEEL)
-    if rigid_bearings:
-        from .rotor import Joint
-
-        supports = [Joint("spherical", n_first), Joint("spherical", n_second)]
-    else:
-        supports = [LinearBearing(n_first, bearing_stiffness),
-                    LinearBearing(n_second, bearing_stiffness)]
-    return Rotor(shaft, [disc], supports, name="overhung rotor")

@@ -43,7 +43,9 @@ SOURCES = course.sources()
 
 def test_every_course_notebook_has_a_source():
     # a renamed folder or a glob that matches nothing must not make the tests pass vacuously
-    assert len(SOURCES) == 8, [p.name for p in SOURCES]
+    # 01-08 and the capstone 10 (09, the virtual modal test, is to come)
+    assert [p.stem[:2] for p in SOURCES] == [*(f"{n:02d}" for n in range(1, 9)), "10"], [
+        p.name for p in SOURCES]
     numbered = sorted(p.stem for p in NOTEBOOKS.glob("*.ipynb") if course.NAME.match(p.stem))
     assert [p.stem for p in SOURCES] == numbered
 
@@ -53,7 +55,7 @@ def test_committed_notebooks_match_their_myst_sources(capsys):
     problems = course.check()
     assert not problems, "\n".join(problems) + "\n(run: python tools/course.py build NN)"
     assert course.main(["check"]) == 0
-    assert "8 notebook(s) match their MyST sources" in capsys.readouterr().out
+    assert f"{len(SOURCES)} notebook(s) match their MyST sources" in capsys.readouterr().out
 
 
 def test_ids_are_the_notebook_number_and_the_cell_position():
@@ -117,9 +119,11 @@ def test_check_fails_when_the_notebook_is_edited_without_its_source(copy_01):
 def test_check_fails_on_a_missing_cell_or_a_missing_notebook(copy_01):
     path = copy_01 / "01_hertz_contact.ipynb"
     nb = nbformat.read(path, as_version=4)
+    n = len(nb.cells)
     del nb.cells[-1]
     nbformat.write(nb, path)
-    assert any("26 cells" in p and "gives 27" in p for p in course.check(directory=copy_01))
+    assert any(f"{n - 1} cells" in p and f"gives {n}" in p
+               for p in course.check(directory=copy_01))
     path.unlink()
     (problem,) = course.check(directory=copy_01)
     assert "01_hertz_contact.ipynb: missing" in problem

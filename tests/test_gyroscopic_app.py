@@ -11,7 +11,6 @@ import pytest
 
 import rotorlab as rl
 from rotorlab import examples
-from rotorlab.examples import overhung_rotor_any_overhang
 from rotorlab.plotting.rotor import (
     campbell_figure,
     mode_shape_2d_figure,
@@ -50,8 +49,8 @@ def test_app_builds_with_campbell_criticals_and_mode_shape(app):
 
 
 def test_default_app_rotor_is_the_example_rotor():
-    # same mesh and matrices as rotorlab.examples.overhung_rotor without damping
-    a = rl.modal(overhung_rotor_any_overhang(), 500.0, 6).frequencies_hz
+    # the span-by-span mesh (any overhang) is the 20-element mesh at the default overhang
+    a = rl.modal(examples.overhung_rotor(None, bearing_damping=0.0), 500.0, 6).frequencies_hz
     b = rl.modal(examples.overhung_rotor(bearing_damping=0.0), 500.0, 6).frequencies_hz
     np.testing.assert_allclose(a, b, rtol=1e-10)
 
@@ -119,7 +118,7 @@ def test_closed_form_row_matches_fe_of_same_idealisation(app):
 
 
 def test_closed_form_helpers_and_parse_orders():
-    rotor = overhung_rotor_any_overhang()
+    rotor = examples.overhung_rotor(None, bearing_damping=0.0)
     od = examples.overhung_disc(length=0.15)
     disc = rotor.discs[0]
     assert (od.mass, od.polar_inertia, od.diametral_inertia) == (
@@ -171,20 +170,20 @@ def test_closed_form_campbell_diagram_meets_its_analytic_limits():
 
 
 def test_rotor_for_any_overhang_on_pins_and_refusals():
-    pinned = overhung_rotor_any_overhang(0.2, rigid_bearings=True)
+    pinned = examples.overhung_rotor(None, overhang=0.2, rigid_bearings=True)
     assert [type(s).__name__ for s in pinned.supports] == ["Joint", "Joint"]
     assert [s.node for s in pinned.supports] == [pinned.node_at(0.05), pinned.node_at(0.35)]
-    soft = rl.modal(overhung_rotor_any_overhang(0.2, bearing_stiffness=1e7), 0.0, 2)
+    soft = rl.modal(examples.overhung_rotor(None, 1e7, 0.0, overhang=0.2), 0.0, 2)
     rigid = rl.modal(pinned, 0.0, 2)
     assert soft.frequencies_hz[0] < rigid.frequencies_hz[0]  # bearings yield
     with pytest.raises(ValueError, match="overhang=-0.1 m"):
-        overhung_rotor_any_overhang(-0.1)
+        examples.overhung_rotor(None, overhang=-0.1)
     with pytest.raises(TypeError, match="rigid_bearings must be True or False"):
-        overhung_rotor_any_overhang(0.1, rigid_bearings=1)
+        examples.overhung_rotor(None, overhang=0.1, rigid_bearings=1)
 
 
 def test_critical_speeds_of_other_orders_are_the_crossings_campbell_finds():
-    rotor = overhung_rotor_any_overhang()
+    rotor = examples.overhung_rotor(None, bearing_damping=0.0)
     speeds = np.linspace(0.0, rl.rpm(20000), 41)
     cb = rl.campbell(rotor, speeds, 6, orders=(1.0, 2.0))
     assert cb.critical_speeds_of((1.0, 2.0)) == list(cb.critical_speeds)
@@ -204,14 +203,14 @@ def test_critical_speeds_of_other_orders_are_the_crossings_campbell_finds():
 
 def test_any_overhang_gets_nodes_at_bearings_and_disc():
     for overhang in (0.025, 0.1, 0.137, 0.4):
-        r = overhung_rotor_any_overhang(overhang)
+        r = examples.overhung_rotor(None, bearing_damping=0.0, overhang=overhang)
         assert r.node_at(0.05) >= 0 and r.node_at(0.35) >= 0
         assert r.discs[0].node == r.n_nodes - 1
         assert r.length == pytest.approx(0.35 + overhang)
 
 
 def test_single_threaded_blas_restores_and_changes_nothing_numerically():
-    rotor = overhung_rotor_any_overhang()
+    rotor = examples.overhung_rotor(None, bearing_damping=0.0)
     speeds = np.linspace(0.0, 2000.0, 11)
     a = rl.campbell(rotor, speeds, 4).frequencies_hz
     with single_threaded_blas():

@@ -16,6 +16,9 @@ GUI = {"plotly", "ipywidgets", "IPython", "anywidget"}
 #: canonical models (examples, and the thesis rig) between the analyses and the layers that
 #: only read results
 LAYERS = ("bearing", "rotor", "linear", "sim", "signal", "plotting", "ui")
+#: the course's exercises and their reference answers: computed with any analysis layer
+#: and model, drawn by none (notebooks show them); nothing in the package uses the course
+COURSE = "course"
 #: the package's own foundation at the top level: used by every layer, using none
 FOUNDATION = ("units", "_validate", "_blas", "_dsp", "_lazy", "materials")
 #: the entry points that put the layers together: the curated re-exports of ``rotorlab``
@@ -28,17 +31,20 @@ MODELS = {"examples", "rig"}
 _ENTRY = set(ENTRY_POINTS)
 # a layer may import only from layers above it (docs/architecture.md); linear and sim sit side by
 # side (both analyse the rotor model), so neither imports the other
+_NO_COURSE = {COURSE}
 FORBIDDEN = {
-    **{name: set(LAYERS) | MODELS | _ENTRY for name in FOUNDATION},
-    "bearing": {"rotor", "linear", "sim", "signal", "plotting", "ui"} | MODELS | _ENTRY,
-    "rotor": {"linear", "sim", "signal", "plotting", "ui"} | MODELS | _ENTRY,
-    "linear": {"sim", "signal", "plotting", "ui"} | MODELS | _ENTRY,
-    "sim": {"linear", "signal", "plotting", "ui"} | MODELS | _ENTRY,
-    **{name: _BELOW_EXAMPLES | (MODELS - {name}) | _ENTRY for name in MODELS},
-    "signal": {"plotting", "ui"} | _ENTRY,
-    "plotting": {"ui"} | _ENTRY,
-    "ui": _ENTRY,
-    **{name: set() for name in ENTRY_POINTS},
+    **{name: set(LAYERS) | MODELS | _ENTRY | _NO_COURSE for name in FOUNDATION},
+    "bearing": {"rotor", "linear", "sim", "signal", "plotting", "ui"} | MODELS | _ENTRY
+               | _NO_COURSE,
+    "rotor": {"linear", "sim", "signal", "plotting", "ui"} | MODELS | _ENTRY | _NO_COURSE,
+    "linear": {"sim", "signal", "plotting", "ui"} | MODELS | _ENTRY | _NO_COURSE,
+    "sim": {"linear", "signal", "plotting", "ui"} | MODELS | _ENTRY | _NO_COURSE,
+    **{name: _BELOW_EXAMPLES | (MODELS - {name}) | _ENTRY | _NO_COURSE for name in MODELS},
+    "signal": {"plotting", "ui"} | _ENTRY | _NO_COURSE,
+    "plotting": {"ui"} | _ENTRY | _NO_COURSE,
+    "ui": _ENTRY | _NO_COURSE,
+    COURSE: {"plotting", "ui"} | _ENTRY,
+    **{name: _NO_COURSE for name in ENTRY_POINTS},
 }
 
 

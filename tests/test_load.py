@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from scipy import integrate
 
 import rotorlab as rl
-from rotorlab.bearing.stiffness import stiffness_over_pitch, zero_round_off
+from rotorlab.bearing.stiffness import zero_round_off
 
 
 def many_balls(n_balls=200, clearance=0.0):
@@ -244,36 +244,42 @@ def test_rotated_stiffness_is_the_stiffness_under_the_turned_load():
 
 @pytest.mark.parametrize("clearance, radial, axial", [(40e-6, 1000.0, 0.0), (0.0, 3000.0, 200.0),
                                                     (-5e-6, 0.0, 0.0), (40e-6, 0.0, 300.0)])
-def test_stiffness_over_pitch_is_bearing_stiffness(clearance, radial, axial):
+def test_bearing_stiffness_solves_the_equilibria_of_load_distribution(clearance, radial, axial):
+    # the equilibria over a pitch are solved together (batched Newton); each must be the one
+    # load_distribution finds alone at that cage angle, to its tolerance (1e-10 of the load:
+    # 1e-12 of the stiffness scale is well inside it, 1e-15 m of the displacements too)
     b = rl.bearing("6206", clearance=clearance)
-    fast = stiffness_over_pitch(b, radial, axial_load=axial, n_angles=20, cage_angle=0.1)
-    direct = rl.bearing_stiffness(b, radial, axial_load=axial, n_angles=20, cage_angle=0.1)
-    scale = np.abs(direct.matrix).max()
-    np.testing.assert_array_equal(fast.cage_angles, direct.cage_angles)
-    np.testing.assert_allclose(fast.radial_vs_angle, direct.radial_vs_angle, atol=1e-12 * scale)
-    np.testing.assert_allclose(fast.matrix, direct.matrix, atol=1e-12 * scale)
-    np.testing.assert_allclose(fast.displacements, direct.displacements, atol=1e-15)
-    np.testing.assert_allclose(fast.load, direct.load, atol=1e-9)
-    assert not fast.cage_averaged and fast.tilt is None
+    together = rl.bearing_stiffness(b, radial, axial_load=axial, n_angles=20, cage_angle=0.1,
+                                    include_tilt=True)
+    alone = [rl.load_distribution(b, radial, axial_load=axial, cage_angle=a)
+             for a in together.cage_angles]
+    scale = np.abs(together.matrix).max()
+    np.testing.assert_allclose(together.cage_angles, 0.1 + np.arange(20) * 2 * np.pi / (9 * 20))
+    np.testing.assert_allclose(together.radial_vs_angle, [r.stiffness[:2, :2] for r in alone],
+                               atol=1e-12 * scale)
+    np.testing.assert_allclose(together.matrix, alone[0].stiffness, atol=1e-12 * scale)
+    np.testing.assert_allclose(together.displacements, [r.displacement for r in alone],
+                               atol=1e-15)
+    np.testing.assert_allclose(together.load, alone[0].load, atol=1e-9)
+    assert not together.cage_averaged and together.tilt.shape == (5, 5)
 
 
-def test_stiffness_over_pitch_refuses_what_bearing_stiffness_refuses():
+def test_bearing_stiffness_refuses_bad_input():
     b = rl.bearing("6206")
-    for call in (stiffness_over_pitch, rl.bearing_stiffness):
-        with pytest.raises(ValueError, match="no ball touches"):
-            call(b, 0.0)
-        with pytest.raises(ValueError, match="radial_load=-1 N"):
-            call(b, -1.0)
-        with pytest.raises(ValueError, match=r"axial_load=1e\+09 N: it must lie in \[0, "):
-            call(b, 1.0, axial_load=1e9)
-        with pytest.raises(ValueError, match="n_angles=0"):
-            call(b, 1.0, n_angles=0)
-        with pytest.raises(TypeError, match="n_angles must be an integer"):
-            call(b, 1.0, n_angles=2.0)
+    with pytest.raises(ValueError, match="no ball touches"):
+        rl.bearing_stiffness(b, 0.0)
+    with pytest.raises(ValueError, match="radial_load=-1 N"):
+        rl.bearing_stiffness(b, -1.0)
+    with pytest.raises(ValueError, match=r"axial_load=1e\+09 N: it must lie in \[0, "):
+        rl.bearing_stiffness(b, 1.0, axial_load=1e9)
+    with pytest.raises(ValueError, match="n_angles=0"):
+        rl.bearing_stiffness(b, 1.0, n_angles=0)
+    with pytest.raises(TypeError, match="n_angles must be an integer"):
+        rl.bearing_stiffness(b, 1.0, n_angles=2.0)
     with pytest.raises(TypeError, match="bearing must be a BallBearing"):
-        stiffness_over_pitch("6206", 1000.0)
+        rl.bearing_stiffness("6206", 1000.0)
     with pytest.raises(ValueError, match="load_angle=nan rad"):
-        stiffness_over_pitch(b, 1000.0, load_angle=math.nan)
+        rl.bearing_stiffness(b, 1000.0, load_angle=math.nan)
 
 
 def test_mean_radial_is_the_cage_averaged_stiffness():

@@ -266,3 +266,19 @@ def test_housing_damping_ratio_and_bad_input():
         rl.LinearBearing(0, 1e7, housing=(1.0, 1e7, 1e7))
     with pytest.raises(TypeError, match="housing must be a rotorlab.Housing"):
         rl.BallBearingSupport(0, rl.bearing("6206"), housing="SNL 206")
+
+
+@pytest.mark.parametrize("make", [
+    lambda: rl.JeffcottRotor(10.0, 4e6),
+    lambda: rl.JeffcottRotor(7.3, 2.9e6, support_stiffness_x=1e6, support_stiffness_y=3e6),
+])
+def test_undamped_jeffcott_at_its_critical_speed_in_floating_point_is_refused(make):
+    # Ω = √(k/m) rounded to a float makes k − mΩ² a rounding error, not zero: the "response"
+    # would be e·mΩ²/(rounding), a meaningless huge number; it must be refused, and a speed
+    # 1e-6 away (a true, large but finite response) must not be
+    rotor = make()
+    for w in rotor.critical_speeds:
+        with pytest.raises(ValueError, match="no steady response exactly at its critical"):
+            rotor.response(w)
+        x, y = rotor.amplitude(w * (1 + 1e-6))
+        assert np.isfinite(x) and np.isfinite(y) and max(x, y) > 1e3 * rotor.eccentricity

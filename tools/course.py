@@ -9,7 +9,10 @@ so Jupyter saves both), then rebuild the notebook::
     python tools/course.py build              # every notebook
     python tools/course.py build 03 06        # notebooks 03 and 06 (a number, a name or a path)
     python tools/course.py build --no-execute 03   # a draft without outputs (check rejects it)
+    python tools/course.py build --no-images 03    # without the figures' static images
     python tools/course.py check              # does every .ipynb match its .md? (no execution)
+    python tools/course.py edition student    # build/course-student/: no solution cells
+    python tools/course.py edition instructor --out DIR   # the notebooks as built
 
 ``build`` reads the MyST source with jupytext, executes it with nbclient in a kernel of the
 Python that runs this script (the venv's), and writes ``NN_name.ipynb`` stripped as follows:
@@ -20,8 +23,17 @@ Python that runs this script (the venv's), and writes ``NN_name.ipynb`` stripped
 * every output and execution count is cleared except in the cells whose first line is
   ``# NBVAL_CHECK_OUTPUT``; those hold the plain, rounded, deterministic numbers nbval compares,
   their consecutive stream outputs merged into one (the kernel splits printing by timing);
+* the figures a cell shows with plotly are kept as PNG images (the kernel's plotly renderer
+  is ``png``: kaleido with the system's Chromium), each at most 160 kB, so that a reader
+  without a kernel sees them; a student's kernel shows the interactive figures instead;
+* cells tagged ``solution`` (an exercise's solution) are folded: JupyterLab shows them as
+  "..." until clicked (``metadata.jupyter.source_hidden``/``outputs_hidden``);
 * no widget state, no execution timings; the kernelspec is ``python3`` and the language info is
   the kernel's.
+
+The committed notebooks are the instructor edition. ``edition student`` writes the same
+notebooks without their solution cells (no execution; each exercise keeps its answer cell,
+whose ``check`` says right, close or wrong, see ``rotorlab.course``).
 
 Running it twice gives identical files.
 
@@ -55,6 +67,14 @@ from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_raw_
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
 CHECK = "# NBVAL_CHECK_OUTPUT"
+SOLUTION = "solution"
+#: plotly's renderer in the build's kernel: figures become PNG images (kaleido, with the
+#: system's Chromium), the static figures of the committed notebooks; a student's kernel keeps
+#: plotly's interactive default
+STATIC_RENDERER = "png"
+#: the most a static image may weigh, bytes (they are committed)
+STATIC_MAX_BYTES = 160_000
+EDITIONS = ("student", "instructor")
 FORMAT = "md:myst"
 KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}
 #: A course notebook's file name: two digits, an underscore, a name.
@@ -94,7 +114,8 @@ def read_source(path: Path) -> nbformat.NotebookNode:
 
 def notebook_from_source(path: Path) -> nbformat.NotebookNode:
     """The unexecuted notebook the build makes of a MyST source: its cells (type, source,
-    metadata) with the ids "NN-KK", and the build's notebook metadata."""
+    metadata) with the ids "NN-KK", solution cells folded, and the build's notebook
+    metadata."""
     number = NAME.match(Path(path).stem)
     if number is None:
         raise ValueError(f"{path}: a course notebook is named NN_name.md")
@@ -102,6 +123,8 @@ def notebook_from_source(path: Path) -> nbformat.NotebookNode:
     for i, cell in enumerate(read_source(path).cells):
         new = _NEW_CELL[cell.cell_type](cell.source, metadata=copy.deepcopy(dict(cell.metadata)))
         new.id = f"{number.group(1)}-{i:02d}"  # stable ids: rebuilding gives no spurious diff
+        if is_solution(new):  # JupyterLab shows a folded cell as "..." until it is clicked
+            new.metadata["jupyter"] = {"source_hidden": True, "outputs_hidden": True}
         cells.append(new)
     nb = new_notebook(cells=cells)
     nb.metadata["kernelspec"] = dict(KERNELSPEC)
@@ -111,6 +134,19 @@ def notebook_from_source(path: Path) -> nbformat.NotebookNode:
 
 def is_checked(cell) -> bool:
     return cell.cell_type == "code" and cell.source.startswith(CHECK)
+
+
+def is_solution(cell) -> bool:
+    """A cell of an exercise's solution (tag ``solution``): folded in the instructor
+    edition, absent from the student edition."""
+    return SOLUTION in cell.metadata.get("tags", ())
+
+
+def is_static_figure(output) -> bool:
+    """An output the build keeps outside checked cells: a figure's static image, which a
+    reader without a kernel (a code-hosting site) sees in place of the interactive figure."""
+    return output.get("output_type") == "display_data" and set(output.get("data", {})) == {
+        "image/png"}
 
 
 # --------------------------------------------------------------------------- build
@@ -130,9 +166,19 @@ def _kernel_manager_class():
     return ThisPythonKernel
 
 
-def execute(nb: nbformat.NotebookNode, cwd: Path) -> nbformat.NotebookNode:
-    """Run every cell in a fresh kernel, in directory ``cwd``; a cell's error stops the build."""
+def execute(nb: nbformat.NotebookNode, cwd: Path, *, images: bool = True
+            ) -> nbformat.NotebookNode:
+    """Run every cell in a fresh kernel, in directory ``cwd``; a cell's error stops the build.
+    With ``images``, plotly figures shown by the cells are rendered as PNG images."""
+    import os
+
     from nbclient import NotebookClient
+
+    if images:
+        _require_static_renderer()
+        os.environ["PLOTLY_RENDERER"] = STATIC_RENDERER  # the kernel inherits it
+    else:
+        os.environ.pop("PLOTLY_RENDERER", None)
 
     client = NotebookClient(nb, timeout=600, kernel_name="python3", record_timing=False,
                             store_widget_state=False,
@@ -140,6 +186,19 @@ def execute(nb: nbformat.NotebookNode, cwd: Path) -> nbformat.NotebookNode:
                             resources={"metadata": {"path": str(cwd)}})
     client.execute()
     return nb
+
+
+def _require_static_renderer() -> None:
+    """Fail early, with what to install, if plotly cannot write PNG images here."""
+    import plotly.graph_objects as go
+    import plotly.io as pio
+
+    try:
+        pio.to_image(go.Figure(), format="png", width=20, height=20)
+    except Exception as exc:  # kaleido missing, or no Chromium for it
+        raise SystemExit("the build renders the notebooks' figures as PNG images with kaleido "
+                         "and Chromium (pip install -e '.[test]'; apt-get install chromium); "
+                         f"plotly said: {exc}\n(or build with --no-images, a draft)") from exc
 
 
 def _merged_streams(outputs: list) -> list:
@@ -159,7 +218,7 @@ def _merged_streams(outputs: list) -> list:
 
 def strip(nb: nbformat.NotebookNode) -> nbformat.NotebookNode:
     """Drop widget state and every output except those of NBVAL_CHECK_OUTPUT cells, whose
-    consecutive stream outputs are merged."""
+    consecutive stream outputs are merged, and the static images of figures."""
     nb.metadata.pop("widgets", None)
     for cell in nb.cells:
         if cell.cell_type != "code":
@@ -167,20 +226,29 @@ def strip(nb: nbformat.NotebookNode) -> nbformat.NotebookNode:
         cell.metadata.pop("execution", None)
         if is_checked(cell):
             cell.outputs = _merged_streams(cell.outputs)
-        else:
-            cell.outputs = []
+            continue
+        cell.outputs = [o for o in cell.outputs if is_static_figure(o)]
+        if not cell.outputs:  # nbval refuses a cell with outputs and no execution count
             cell.execution_count = None
+        for output in cell.outputs:
+            output.metadata = {}
+            size = len(output.data["image/png"]) * 3 // 4
+            if size > STATIC_MAX_BYTES:
+                raise SystemExit(f"cell {cell.id}: a static figure of {size / 1e3:.0f} kB, more "
+                                 f"than {STATIC_MAX_BYTES / 1e3:.0f} kB; make it smaller")
     return nb
 
 
-def build_notebook(source: Path, target: Path | None = None, *, run: bool = True) -> Path:
+def build_notebook(source: Path, target: Path | None = None, *, run: bool = True,
+                   images: bool = True) -> Path:
     """Build one notebook from its MyST source and write it (by default beside the source).
-    The kernel runs in the source's directory, wherever the notebook is written."""
+    The kernel runs in the source's directory, wherever the notebook is written; ``images``:
+    the figures' static PNG images are kept (kaleido and Chromium needed)."""
     source = Path(source)
     target = Path(target) if target is not None else source.with_suffix(".ipynb")
     nb = notebook_from_source(source)
     if run:
-        nb = execute(nb, source.parent)
+        nb = execute(nb, source.parent, images=images)
     nb = strip(nb)
     nbformat.validate(nb)
     target.parent.mkdir(parents=True, exist_ok=True)
@@ -188,12 +256,12 @@ def build_notebook(source: Path, target: Path | None = None, *, run: bool = True
     return target
 
 
-def build(names: Sequence[str] | None = None, *, run: bool = True,
+def build(names: Sequence[str] | None = None, *, run: bool = True, images: bool = True,
           directory: Path | None = None) -> list[Path]:
     """Build the named notebooks (all by default) of ``directory`` (``notebooks/``)."""
     written = []
     for source in select(names, directory):
-        target = build_notebook(source, run=run)
+        target = build_notebook(source, run=run, images=images)
         print(f"wrote {_shown(target)} ({target.stat().st_size / 1024:.0f} kB)", flush=True)
         written.append(target)
     return written
@@ -246,7 +314,10 @@ def _compare(source: Path, notebook: Path) -> list[str]:
         if w.cell_type == "code" and g.cell_type == "code":
             if is_checked(w) and g.get("execution_count") is None:
                 problems.append(f"{where}: a {CHECK} cell that was not executed")
-            if not is_checked(w) and (g.get("outputs") or g.get("execution_count") is not None):
+            outputs = g.get("outputs", ())
+            kept = all(is_static_figure(o) for o in outputs)
+            counted = g.get("execution_count") is not None
+            if not is_checked(w) and (not kept or counted != bool(outputs)):
                 problems.append(f"{where}: outputs or an execution count the build strips")
     if len(got.cells) != len(want.cells):
         extra = got.cells[len(want.cells):] or want.cells[len(got.cells):]
@@ -278,6 +349,38 @@ def check(names: Sequence[str] | None = None, directory: Path | None = None) -> 
     return problems
 
 
+# --------------------------------------------------------------------------- editions
+def edition(nb: nbformat.NotebookNode, which: str) -> nbformat.NotebookNode:
+    """The ``"student"`` or ``"instructor"`` edition of a built notebook: the instructor's is
+    the notebook itself (solutions folded); the student's has no solution cell, and the rest
+    as built (static figures, checked outputs)."""
+    if which not in EDITIONS:
+        raise ValueError(f"edition {which!r}: one of {EDITIONS}")
+    nb = copy.deepcopy(nb)
+    if which == "student":
+        nb.cells = [cell for cell in nb.cells if not is_solution(cell)]
+    return nb
+
+
+def write_edition(which: str, out: Path, names: Sequence[str] | None = None,
+                  directory: Path | None = None) -> list[Path]:
+    """Write the ``which`` edition of the built notebooks (all, or those named) to ``out``;
+    no execution: it is made of the committed notebooks, so ``check`` first."""
+    problems = check(names, directory)
+    if problems:
+        raise SystemExit("\n".join(problems) + "\nthe notebooks differ from their sources: "
+                         "build them first")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for source in select(names, directory):
+        target = out / source.with_suffix(".ipynb").name
+        nbformat.write(edition(nbformat.read(source.with_suffix(".ipynb"), as_version=4),
+                               which), target)
+        written.append(target)
+    return written
+
+
 # --------------------------------------------------------------------------- command line
 def main(argv: Iterable[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python tools/course.py",
@@ -288,13 +391,26 @@ def main(argv: Iterable[str] | None = None) -> int:
                          "(default: all)")
     p_build.add_argument("--no-execute", action="store_true",
                          help="write without outputs (a draft: check rejects it)")
+    p_build.add_argument("--no-images", action="store_true",
+                         help="no static images of the figures (no kaleido/Chromium needed)")
+    p_edition = sub.add_parser("edition", help="write the student edition (no solutions) or "
+                               "the instructor edition of the built notebooks")
+    p_edition.add_argument("which", choices=EDITIONS)
+    p_edition.add_argument("names", nargs="*", help="notebooks (default: all)")
+    p_edition.add_argument("--out", type=Path, default=None,
+                           help="folder (default: build/course-<edition>)")
     p_check = sub.add_parser("check", help="compare the notebooks with their sources, "
                              "without executing; exit 1 if they differ")
     p_check.add_argument("names", nargs="*", help="notebooks (default: all)")
     args = parser.parse_args(None if argv is None else list(argv))
 
     if args.command == "build":
-        build(args.names, run=not args.no_execute)
+        build(args.names, run=not args.no_execute, images=not args.no_images)
+        return 0
+    if args.command == "edition":
+        out = args.out or ROOT / "build" / f"course-{args.which}"
+        for path in write_edition(args.which, out, args.names):
+            print(f"wrote {_shown(path)}")
         return 0
     problems = check(args.names)
     if problems:

@@ -26,7 +26,7 @@ from .load import (
 class BearingStiffness:
     """Tangent stiffness of ``bearing`` under ``load``.
 
-    Made by :func:`bearing_stiffness` or :func:`stiffness_over_pitch`.
+    Made by :func:`bearing_stiffness`.
 
     Attributes
     ----------
@@ -217,9 +217,11 @@ def bearing_stiffness(
 ) -> BearingStiffness:
     """Tangent stiffness of a bearing at its static equilibrium under load.
 
-    The equilibrium (:func:`~rotorlab.bearing.load.load_distribution`) is solved at
-    ``n_angles`` cage angles over one ball pitch; the stiffness is taken at the first of them,
-    or averaged over them with ``cage_averaged``.
+    The equilibrium (that of :func:`~rotorlab.bearing.load.load_distribution`) is solved at
+    ``n_angles`` cage angles over one ball pitch, all at once (the batched Newton solver of
+    :func:`clearance_sweep`: about the cost of one equilibrium, and the same result to the
+    equilibrium tolerance, 1e-10 of the load); the stiffness is taken at the first angle, or
+    averaged over them with ``cage_averaged``.
 
     Parameters
     ----------
@@ -255,78 +257,12 @@ def bearing_stiffness(
         If an argument is out of range, or no ball touches (zero load inside the clearance):
         the bearing has no stiffness there, and a linear model cannot represent it.
     """
-    if not isinstance(bearing, BallBearing):
-        raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
-    n = v.integer("n_angles", n_angles, 1, 10_000)
-    cage_angle = v.real("cage_angle", cage_angle, "rad")
-    cage_averaged = v.flag("cage_averaged", cage_averaged)
-    include_tilt = v.flag("include_tilt", include_tilt)
-    angles = _cage_angles_over_pitch(bearing, cage_angle, n)
-    results = [load_distribution(bearing, radial_load, axial_load=axial_load,
-                                 load_angle=load_angle, cage_angle=a) for a in angles]
-    if all(r.n_loaded == 0 for r in results):
-        raise _no_contact_error(bearing, radial_load, axial_load)
-    mats = np.array([r.stiffness for r in results])
-    chosen = mats.mean(axis=0) if cage_averaged else mats[0]
-    tilt = None
-    if include_tilt:
-        k = ball_stiffness(bearing)
-        tilts = [_tilt_matrix(bearing, r.displacement, a, k) for r, a in zip(results, angles,
-                                                                               strict=True)]
-        tilt = np.mean(tilts, axis=0) if cage_averaged else tilts[0]
-    return BearingStiffness(bearing, results[0].load, cage_averaged, chosen[:2, :2].copy(),
-                            chosen, tilt, angles, mats[:, :2, :2],
-                            np.array([r.displacement for r in results]))
-
-
-def stiffness_over_pitch(
-    bearing: BallBearing,
-    radial_load: float = 0.0,
-    *,
-    axial_load: float = 0.0,
-    load_angle: float = -0.5 * math.pi,
-    cage_angle: float = 0.0,
-    n_angles: int = 16,
-) -> BearingStiffness:
-    """The tangent stiffness over one ball pitch, its equilibria solved together.
-
-    The result of :func:`bearing_stiffness` (not cage-averaged, without tilt) at the same
-    arguments, to the equilibrium tolerance (1e-10 of the load), for the cost of about one
-    equilibrium instead of ``n_angles``: :func:`clearance_sweep` solves them at once.
-
-    Parameters
-    ----------
-    bearing : BallBearing
-        The bearing.
-    radial_load : float, optional
-        N, in [0, :func:`~rotorlab.bearing.load.max_load`] (the largest load the bearing's
-        Hertz contacts represent); default 0.
-    axial_load : float, optional
-        N, in the same range; default 0.
-    load_angle : float, optional
-        Direction of the radial load, rad from +x towards +y; default −π/2 (−y).
-    cage_angle : float, optional
-        The first of the cage angles sampled, rad; default 0.
-    n_angles : int, optional
-        Cage angles sampled over one ball pitch 2π/Z, in [1, 10000]; default 16.
-
-    Returns
-    -------
-    BearingStiffness
-        radial and matrix at ``cage_angle`` (N/m), cage_angles (rad), radial_vs_angle (N/m)
-        and displacements (m) at each sample.
-
-    Raises
-    ------
-    TypeError, ValueError
-        An argument of the wrong type or outside its range, named; ValueError too when no
-        ball touches at any cage angle (zero load inside the clearance): the bearing has no
-        stiffness there.
-    """
     v.instance("bearing", bearing, BallBearing)
     n = v.integer("n_angles", n_angles, 1, 10_000)
     cage_angle = v.real("cage_angle", cage_angle, "rad")
     theta = v.real("load_angle", load_angle, "rad")
+    cage_averaged = v.flag("cage_averaged", cage_averaged)
+    include_tilt = v.flag("include_tilt", include_tilt)
     limit = max_load(bearing)
     fr = _check_load("radial_load", radial_load, limit)
     fa = _check_load("axial_load", axial_load, limit)
@@ -337,9 +273,17 @@ def stiffness_over_pitch(
     if not sweep.loaded.any():
         raise _no_contact_error(bearing, fr, fa)
     mats = sweep.stiffness[0]
+    displacements = sweep.displacements[0]
+    chosen = mats.mean(axis=0) if cage_averaged else mats[0]
+    tilt = None
+    if include_tilt:
+        k = ball_stiffness(bearing)
+        tilts = [_tilt_matrix(bearing, d, a, k) for d, a in zip(displacements, angles,
+                                                                strict=True)]
+        tilt = np.mean(tilts, axis=0) if cage_averaged else tilts[0]
     load = np.array([fr * math.cos(theta), fr * math.sin(theta), fa])
-    return BearingStiffness(bearing, load, False, mats[0, :2, :2].copy(), mats[0], None, angles,
-                            mats[:, :2, :2], sweep.displacements[0])
+    return BearingStiffness(bearing, load, cage_averaged, chosen[:2, :2].copy(), chosen, tilt,
+                            angles, mats[:, :2, :2], displacements)
 
 
 @dataclass(frozen=True)

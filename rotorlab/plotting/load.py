@@ -1,7 +1,9 @@
 """Figures for the static load distribution of a ball bearing: the ball loads on a polar chart
 with the load zone and the load direction, the inner-ring centre inside the clearance circle,
 the tangent stiffness against the cage angle over one ball pitch, and the varying-compliance
-peak-to-peak against the clearance.
+peak-to-peak against the clearance; and two drawings to scale, the load zone (the bearing with
+an arrow of its load on every loaded ball) and the clearance (the inner ring displaced inside
+the outer ring, the micrometre gaps exaggerated by a stated factor).
 
 Inputs are SI (a :class:`~rotorlab.bearing.load.LoadDistribution`, a
 :class:`~rotorlab.bearing.stiffness.BearingStiffness`, arrays in m); the figures show N, µm,
@@ -18,8 +20,11 @@ import numpy as np
 import plotly.graph_objects as go
 from plotly.subplots import make_subplots
 
-from ..bearing.load import LoadDistribution
+from .. import _validate as v
+from ..bearing.geometry import BallBearing
+from ..bearing.load import MAX_COMPRESSION, LoadDistribution, contact_forces
 from ..bearing.stiffness import BearingStiffness
+from .drawing import INK, Sketch
 from .theme import COLORS, apply_theme, update_traces_in_place
 
 _UM = 1e6  # m -> µm
@@ -341,4 +346,335 @@ def varying_compliance_figure(clearances, peak_to_peak, *, labels=None, n_loaded
     fig.update_yaxes(title_text="peak-to-peak along the load, µm")
     apply_theme(fig, height=360)
     fig.update_layout(layout)
+    return fig
+
+
+# --- drawings: the load zone and the clearance, to scale ------------------------------------------
+
+_MM = 1e3  # m -> mm, the drawings' length unit
+_RING_FILL = "#dde1e7"
+_FREE_BALL = "#f4f5f7"
+_LOAD_INK = "#b3400a"  # the ball-load arrows
+_COMPRESSION = "#8b1a1a"  # the compressions, dark on the orange balls
+
+
+def _ring_radii_mm(b: BallBearing, exaggeration: float = 1.0):
+    """(outside, outer race, inner race, bore) radii in mm, the races' clearance share P_d/4
+    each drawn ``exaggeration`` times its size (1: to scale)."""
+    extra = 0.25 * exaggeration * b.clearance * _MM
+    r_out_race = 0.5 * (b.pitch_diameter + b.ball_diameter) * _MM + extra
+    r_in_race = 0.5 * (b.pitch_diameter - b.ball_diameter) * _MM - extra
+    wall = 0.35 * b.ball_diameter * _MM
+    r_outside = (0.5 * b.outside_diameter * _MM if b.outside_diameter
+                 else r_out_race + wall)
+    r_bore = 0.5 * b.bore * _MM if b.bore else max(r_in_race - wall, 0.3 * r_in_race)
+    return max(r_outside, r_out_race + 0.1 * wall), r_out_race, r_in_race, min(
+        r_bore, r_in_race - 0.1 * wall)
+
+
+def _annulus(sketch: Sketch, outer, inner, *, name: str, fill: str = _RING_FILL):
+    """A ring between two closed outlines ((x, y) arrays): the outer one filled, the inner one
+    white."""
+    sketch.polygon(*outer, fill=fill, name=name)
+    sketch.polygon(*inner, fill="#ffffff", name=name + " bore")
+
+
+def _nice_floor(x: float) -> float:
+    """The largest of 1, 2, 5 × 10ⁿ that is ≤ x (x > 0)."""
+    decade = 10.0 ** math.floor(math.log10(x))
+    for m in (5.0, 2.0, 1.0):
+        if m * decade <= x * (1.0 + 1e-12):
+            return m * decade
+    return decade
+
+
+def _radial(p: float, r0: float, r1: float):
+    """The segment from radius r0 to r1 along the angle p: ([x0, x1], [y0, y1])."""
+    c, s = math.cos(p), math.sin(p)
+    return [r0 * c, r1 * c], [r0 * s, r1 * s]
+
+
+def _outward_anchor(p: float) -> str:
+    """The text anchor that keeps a label at angle p clear of the drawing inside it."""
+    c = math.cos(p)
+    return "left" if c > 0.3 else "right" if c < -0.3 else "center"
+
+
+def load_zone_drawing(distribution: LoadDistribution, *, force_scale: float | None = None,
+                      height: int = 440) -> go.Figure:
+    """The bearing with its balls and, on each loaded ball, an arrow of its load: the load zone.
+
+    Drawn to scale in mm (rings from the boundary dimensions when the bearing has them, balls
+    of diameter D on the pitch circle d<sub>m</sub> at the angles ψ<sub>j</sub> of the
+    equilibrium, loaded ones orange). Each loaded ball carries an arrow along its contact line,
+    outwards from its contact with the outer race (the load it passes to the outer ring), of
+    length ``force_scale`` × Q<sub>j</sub> and labelled with Q<sub>j</sub> in N; the applied
+    radial load F<sub>r</sub> is an arrow through the centre on the same force scale. The load
+    zone ±ψ<sub>l</sub> about the ring's displacement is marked by two dashed radii and an arc
+    just outside the outer ring (a full dashed circle when every ball is loaded).
+
+    Parameters
+    ----------
+    distribution : LoadDistribution
+        The equilibrium (:func:`rotorlab.load_distribution`).
+    force_scale : float, optional
+        Arrow length per newton, mm/N (> 0); default: the largest ball load's arrow is 1.2·D
+        long, shortened if need be so that the F<sub>r</sub> arrow fits in the bore. Give it to
+        draw two equilibria on the same scale.
+    height : int, optional
+        Figure height, px, in [200, 1200]; default 440.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The drawing. ``fig.layout.meta`` holds ``force_scale`` (mm/N) and
+        ``load_zone_half_angle`` (rad).
+
+    Raises
+    ------
+    TypeError
+        If ``distribution`` is not a :class:`~rotorlab.bearing.load.LoadDistribution`.
+    ValueError
+        If ``force_scale`` or ``height`` is out of range.
+    """
+    v.instance("distribution", distribution, LoadDistribution)
+    height = v.integer("height", height, 200, 1200)
+    b = distribution.bearing
+    r_outside, r_out_race, r_in_race, r_bore = _ring_radii_mm(b)
+    rp, rb = 0.5 * b.pitch_diameter * _MM, 0.5 * b.ball_diameter * _MM
+    q = np.asarray(distribution.loads, dtype=float)
+    psi = np.asarray(distribution.ball_angles, dtype=float)
+    fx, fy = (float(c) for c in distribution.load[:2])
+    fr = math.hypot(fx, fy)
+    q_max = float(q.max())
+    if force_scale is None:
+        scale = 2.4 * rb / q_max if q_max > 0 else 1.0
+        if fr * scale > 1.6 * r_bore:
+            scale = 1.6 * r_bore / fr
+    else:
+        scale = v.positive("force_scale", force_scale, "mm/N")
+    s = Sketch()
+    circle = np.linspace(0.0, 2.0 * math.pi, 181)[:-1]
+
+    def ring(r):
+        return r * np.cos(circle), r * np.sin(circle)
+
+    _annulus(s, ring(r_outside), ring(r_out_race), name="outer ring")
+    _annulus(s, ring(r_in_race), ring(r_bore), name="inner ring")
+    for p, load in zip(psi, q, strict=True):
+        s.circle(rp * math.cos(p), rp * math.sin(p), rb, name="ball",
+                 fill=COLORS["ball"] if load > 0 else _FREE_BALL)
+    # the load zone about the ring's displacement, just outside the outer ring
+    dx, dy = (float(c) for c in distribution.displacement[:2])
+    centre = math.atan2(dy, dx) if (dx or dy) else math.atan2(fy, fx)
+    half = distribution.load_zone_half_angle
+    r_zone = r_outside + 0.5 * rb
+    zone = COLORS["approx"]
+    if half >= math.pi:
+        s.circle(0.0, 0.0, r_zone, color=zone, dash="dash", name="load zone")
+        s.label(0.0, r_zone + 0.6 * rb, "every ball loaded: ψ<sub>l</sub> = 180°", color=zone,
+                background=True)
+    elif half > 0.0:
+        for edge in (centre - half, centre + half):
+            s.line(*_radial(edge, r_out_race, r_zone + 2.8 * rb), color=zone, width=1.2,
+                   dash="dash", name="load zone")
+        s.arc(0.0, 0.0, r_zone, centre - half, centre + half, color=zone)
+        end = centre + half
+        (_, x_end), (_, y_end) = _radial(end, 0.0, r_zone + 3.0 * rb)
+        s.label(x_end, y_end, f"ψ<sub>l</sub> = {math.degrees(half):.1f}°", color=zone,
+                background=True, anchor=_outward_anchor(end))
+    # the ball loads, outwards from each contact with the outer race, and their values
+    reach = rp + rb
+    for p, load in zip(psi, q, strict=True):
+        if load <= 0.0:
+            continue
+        (x0, x1), (y0, y1) = _radial(p, reach, reach + scale * load)
+        s.arrow(x0, y0, x1, y1, color=_LOAD_INK, width=2.5)
+        (_, tx), (_, ty) = _radial(p, 0.0, max(reach + scale * load, r_zone) + 0.35 * rb)
+        s.label(tx, ty, f"{load:.3g} N", color=_LOAD_INK, size=12,
+                anchor=_outward_anchor(p))
+    # the applied load, through the centre, on the same scale
+    if fr > 0.0:
+        ux, uy = fx / fr, fy / fr
+        half_arrow = 0.5 * scale * fr
+        s.arrow(-half_arrow * ux, -half_arrow * uy, half_arrow * ux, half_arrow * uy,
+                color=INK, width=3)
+        s.label(-(half_arrow + 0.45 * rb) * ux, -(half_arrow + 0.45 * rb) * uy,
+                f"F<sub>r</sub> = {fr:.4g} N", background=True)
+    lim = max(r_zone + 1.2 * rb, reach + scale * q_max + 1.1 * rb)
+    title = (f"{b.label()}: ball loads Q<sub>j</sub> to scale "
+             f"(1 mm of arrow = {1.0 / scale:.3g} N)")
+    fig = s.figure(height=height, title=title, xrange=(-1.6 * lim, 1.6 * lim),
+                   yrange=(-lim, lim))
+    fig.update_layout(meta=dict(force_scale=scale, load_zone_half_angle=half),
+                      margin=dict(t=50))
+    return fig
+
+
+def _gap_mark(s: Sketch, p: float, r0: float, r1: float, text: str, *, side: float):
+    """A dimension from radius r0 to r1 along the angle p, arrowheads at both ends, and its
+    text beside it, ``side`` px along the tangent (+: counter-clockwise), reading towards the
+    centre."""
+    (x0, x1), (y0, y1) = _radial(p, r0, r1)
+    xm, ym = 0.5 * (x0 + x1), 0.5 * (y0 + y1)
+    s.arrow(xm, ym, x0, y0, width=1.2)
+    s.arrow(xm, ym, x1, y1, width=1.2)
+    tx, ty = -math.sin(p), math.cos(p)
+    s.label(xm, ym, text, shift=(side * tx, side * ty), background=True,
+            anchor="right" if math.cos(p) >= 0 else "left")
+
+
+def clearance_drawing(bearing: BallBearing, displacement, *, cage_angle: float = 0.0,
+                      ball: int | None = None, exaggeration: float | None = None,
+                      height: int = 440) -> go.Figure:
+    """The inner ring displaced inside the outer ring: clearance and ball compressions.
+
+    Rings and balls are drawn to scale in mm; the micrometre quantities (the radial
+    clearance, the ring displacement and the compressions) are drawn ``exaggeration`` times
+    their size, as the title says. The loaded half of the bearing is shown. Each ball sits
+    against the outer race; the centred inner race (dashed) leaves the radial clearance
+    P<sub>d</sub>/2 between it and every ball. The displaced inner race is drawn as
+    r<sub>i</sub> + k(δ<sub>x</sub> cos φ + δ<sub>y</sub> sin φ), the displaced circle to first
+    order in δ/r<sub>i</sub> as the compatibility condition has it, so that where it overlaps
+    a ball the overlap is k·δ<sub>j</sub>, the model's compression δ<sub>j</sub> =
+    δ<sub>r</sub> cos(ψ<sub>j</sub> − ψ<sub>δ</sub>) − P<sub>d</sub>/2
+    (:func:`rotorlab.bearing.contact_forces`). Every overlap is marked, one ball's is
+    labelled, and the displacement δ<sub>r</sub> is an arrow from the outer ring's centre to
+    the inner ring's.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing (its clearance P<sub>d</sub>, m, negative for preload).
+    displacement : array_like
+        (δ<sub>x</sub>, δ<sub>y</sub>) of the inner ring relative to the outer ring, m, e.g.
+        ``load_distribution(...).displacement`` (a third, axial component must be 0: this is
+        the radial plane); δ<sub>r</sub> at most P<sub>d</sub>/2 + 0.05·D.
+    cage_angle : float, optional
+        Cage angle ψ<sub>c</sub> of ball 0, rad from +x towards +y (any finite value);
+        default 0.
+    ball : int, optional
+        The ball whose compression (or gap) is labelled, in [0, Z − 1]; default the most
+        compressed one.
+    exaggeration : float, optional
+        The factor k on the micrometre quantities, ≥ 1 and at most D / max(δ<sub>r</sub>,
+        |P<sub>d</sub>|/2) (a larger one draws gaps wider than a ball); default the largest of
+        1, 2, 5 × 10ⁿ that draws max(δ<sub>r</sub>, |P<sub>d</sub>|/2) at most D/2 long.
+    height : int, optional
+        Figure height, px, in [200, 1200]; default 440.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The drawing. ``fig.layout.meta`` holds ``exaggeration``, ``ball`` and that ball's
+        ``compression`` δ<sub>j</sub> (m, negative = gap).
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a :class:`~rotorlab.bearing.geometry.BallBearing`.
+    ValueError
+        If ``displacement``, ``cage_angle``, ``ball``, ``exaggeration`` or ``height`` is out
+        of range.
+    """
+    v.instance("bearing", bearing, BallBearing)
+    height = v.integer("height", height, 200, 1200)
+    psi_c = v.real("cage_angle", cage_angle, "rad")
+    d = np.asarray(displacement, dtype=float)
+    if d.ndim != 1 or d.size not in (2, 3) or not np.all(np.isfinite(d)):
+        raise ValueError(f"displacement={displacement!r}: (δ_x, δ_y) or (δ_x, δ_y, 0) in m, "
+                         "finite")
+    if d.size == 3 and d[2] != 0.0:
+        raise ValueError(f"displacement={displacement!r}: the drawing is the radial plane; "
+                         "its axial component must be 0")
+    dr = math.hypot(d[0], d[1])
+    gap = 0.5 * bearing.clearance  # radial clearance P_d/2, m (negative: preload)
+    most = max(gap, 0.0) + MAX_COMPRESSION * bearing.ball_diameter
+    if dr > most:
+        raise ValueError(f"displacement={displacement!r}: δ_r = {dr:.6g} m exceeds P_d/2 + "
+                         f"{MAX_COMPRESSION:g}·D = {most:.6g} m, a compression far outside "
+                         "Hertz theory")
+    n = bearing.n_balls
+    _, _, deflection, *_ = contact_forces(bearing, d[:2], psi_c)
+    if ball is None:
+        ball = int(np.argmax(deflection))
+    ball = v.integer("ball", ball, 0, n - 1)
+    size = max(dr, abs(gap))
+    largest = bearing.ball_diameter / size if size > 0 else math.inf
+    if exaggeration is None:
+        k = max(_nice_floor(0.5 * largest), 1.0) if math.isfinite(largest) else 1.0
+    else:
+        k = v.real("exaggeration", exaggeration)
+        if not 1.0 <= k <= largest:
+            raise ValueError(f"exaggeration={k:.6g}: it must lie in [1, {largest:.6g}] for "
+                             "this clearance and displacement (a larger factor draws gaps "
+                             "wider than a ball)")
+    r_outside, r_out_race, r_in_race, r_bore = _ring_radii_mm(bearing, k)
+    rb = 0.5 * bearing.ball_diameter * _MM
+    r_ball = r_out_race - rb  # ball centres, against the outer race
+    inner_surface = r_ball - rb  # the balls' inner surfaces: r_in_race + k·P_d/2
+    kx, ky = k * d[0] * _MM, k * d[1] * _MM  # the inner ring's centre, as drawn
+    toward = math.atan2(d[1], d[0]) if dr else -0.5 * math.pi
+    phi = np.linspace(0.0, 2.0 * math.pi, 361)
+    c, sn = np.cos(phi), np.sin(phi)
+    race = r_in_race + kx * c + ky * sn  # the displaced race, first order in δ/r_i
+    s = Sketch()
+    s.polygon(r_outside * c[:-1], r_outside * sn[:-1], fill=_RING_FILL, name="outer ring")
+    s.polygon(r_out_race * c[:-1], r_out_race * sn[:-1], fill="#ffffff",
+              name="outer ring bore")
+    s.polygon((race * c)[:-1], (race * sn)[:-1], fill=_RING_FILL, name="inner ring")
+    s.polygon(kx + r_bore * c[:-1], ky + r_bore * sn[:-1], fill="#ffffff",
+              name="inner ring bore")
+    psi = psi_c + 2.0 * math.pi * np.arange(n) / n
+    for p, defl in zip(psi, deflection, strict=True):
+        s.polygon(r_ball * math.cos(p) + rb * c[:-1], r_ball * math.sin(p) + rb * sn[:-1],
+                  fill=COLORS["ball"] if defl > 0 else _FREE_BALL, opacity=0.75, name="ball")
+    s.line(r_in_race * c, r_in_race * sn, color=COLORS["approx"], width=1.2, dash="dash",
+           name="centred inner race")
+    s.line(race * c, race * sn, color=INK, width=1.5, name="inner race")
+    # every compression: from the ball's inner surface into the race, k·δ_j long
+    for p, defl in zip(psi, deflection, strict=True):
+        if defl > 0:
+            s.line(*_radial(p, inner_surface, inner_surface + k * defl * _MM),
+                   color=_COMPRESSION, width=7, name="compression")
+    # the labelled ball: its compression (or gap), outside the outer ring
+    p = psi[ball]
+    relative = math.degrees(math.remainder(p - toward, 2.0 * math.pi))
+    word = ("δ<sub>ψ</sub> = δ<sub>r</sub> cos ψ − P<sub>d</sub>/2" if deflection[ball] > 0
+            else "gap −δ<sub>ψ</sub> = P<sub>d</sub>/2 − δ<sub>r</sub> cos ψ")
+    (_, tx), (_, ty) = _radial(p, 0.0, r_outside + 0.3 * rb)
+    s.label(tx, ty, f"{word} = {abs(deflection[ball]) * 1e6:.3g} µm (ψ = {relative:.0f}°)",
+            color=_COMPRESSION, size=12, background=True, shift=(0.0, -10.0),
+            anchor=_outward_anchor(p))
+    # the radial clearance, at the ball nearest 90° from the displacement (the race barely
+    # moved there); under preload (P_d < 0) it is an interference
+    side = int(np.argmin(np.abs(np.cos(psi - toward))))
+    if gap != 0:
+        ps = psi[side]
+        along = -1.0 if math.sin(ps - toward) > 0 else 1.0  # towards the loaded side
+        _gap_mark(s, ps, r_in_race, inner_surface,
+                  f"P<sub>d</sub>/2 = {gap * 1e6:.3g} µm" + (" (preload)" if gap < 0 else ""),
+                  side=along * 18.0)
+    # the displacement: from the outer ring's centre (a cross) to the inner ring's
+    s.line([-0.4 * rb, 0.4 * rb], [0.0, 0.0], color=COLORS["approx"], width=1)
+    s.line([0.0, 0.0], [-0.4 * rb, 0.4 * rb], color=COLORS["approx"], width=1)
+    if dr > 0:
+        s.arrow(0.0, 0.0, kx, ky, color=COLORS["inner"], width=2.5)
+        # its label reads away from the clearance's, which sits on the side of ball `side`
+        right = math.cos(psi[side]) < 0
+        s.label(kx, ky, f"δ<sub>r</sub> = {dr * 1e6:.3g} µm", color=COLORS["inner"],
+                shift=(8.0 if right else -8.0, 0.0), background=True,
+                anchor="left" if right else "right")
+    # the window: the loaded half, from a little behind the centre to beyond the outer ring
+    ux, uy = math.cos(toward), math.sin(toward)
+    lim = r_outside + 1.5 * rb
+    xs = lim * np.cos(phi)
+    ys = lim * np.sin(phi)
+    keep = xs * ux + ys * uy >= -0.3 * r_outside
+    title = f"{bearing.label()}: gaps and compressions ×{k:g}, rings and balls to scale"
+    fig = s.figure(height=height, title=title,
+                   xrange=(float(xs[keep].min()), float(xs[keep].max())),
+                   yrange=(float(ys[keep].min()), float(ys[keep].max())))
+    fig.update_layout(meta=dict(exaggeration=k, ball=ball,
+                                compression=float(deflection[ball])), margin=dict(t=50))
     return fig

@@ -11,16 +11,29 @@ a ``go.FigureWidget``) it writes the new data into the same traces — the trace
 fixed by the layout alone (``compare``), never by the data — which is what the apps do
 inside ``fig.batch_update()``. Labels are Unicode and plotly's ``<sub>``/``<sup>``: no LaTeX
 (it does not render offline under Voilà).
+
+Two drawings (:class:`~rotorlab.plotting.drawing.Sketch`, to scale from the bearing model)
+show where the impacts come from: :func:`outer_race_defect_drawing`, a spall on the fixed outer
+race in the load zone and its impulse train of period 1/BPFO, and
+:func:`inner_race_modulation_drawing`, an inner-race spall carried through the load zone, whose
+impacts are modulated at the shaft speed.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import plotly.graph_objects as go
 from plotly.subplots import make_subplots
 
+from .. import _validate as v
+from ..bearing.geometry import BallBearing
+from ..bearing.kinematics import bearing_frequencies
+from ..bearing.load import load_distribution
 from ..signal import fault_markers
 from ..signal.defect_analysis import DefectSpectra
+from .drawing import INK, Sketch
 from .theme import COLORS, apply_theme, update_traces_in_place
 
 #: Marker families drawn on every spectrum, (defect of :func:`fault_markers`, short name);
@@ -492,3 +505,305 @@ def envelope_spectrum_figure(result: DefectSpectra, *, compare: str = "overlay",
     apply_theme(new, height=400, title=title)
     _legend_below(new)
     return _built(fig, new, meta, layout)
+
+
+# ---------------------------------------------------------------- drawings: where impacts come from
+
+_MM = 1e3  # the drawings are in mm
+_RING_FILL = "#dfe3ea"
+_LOADED_FILL = "#ffd7a8"
+_SPALL_WIDTH_PX = 7.0
+
+
+def _check_drawing_args(bearing, speed, radial_load, spall_width, height, race: str):
+    """Validate the arguments common to the two defect drawings; the race's radius, m."""
+    if not isinstance(bearing, BallBearing):
+        raise TypeError(f"bearing must be a BallBearing, got {type(bearing).__name__}")
+    v.positive("speed", v.speed("speed", speed), "rad/s")
+    v.positive("radial_load", radial_load, "N")
+    radius = 0.5 * (bearing.outer_race_diameter if race == "outer"
+                    else bearing.inner_race_diameter)
+    v.in_range("spall_width", spall_width, 0.0, 0.25 * math.pi * radius, "m", low_open=True)
+    if isinstance(height, bool) or not isinstance(height, int | np.integer):
+        raise TypeError(f"height must be an integer number of pixels, got {height!r}")
+    if not 150 <= height <= 1200:
+        raise ValueError(f"height={height} px: a drawing's height must lie in [150, 1200] px")
+    return radius
+
+
+def _ball_load_at(bearing: BallBearing, radial_load: float, angle: float) -> float:
+    """The load, N, of a ball that sits at ``angle`` (rad from +x) under ``radial_load``
+    downwards: ball 0 of the equilibrium with the cage at that angle."""
+    return float(load_distribution(bearing, radial_load, cage_angle=angle).loads[0])
+
+
+def _bearing_section(s: Sketch, bearing: BallBearing, ld, *, load_scale: float) -> dict:
+    """The rings, the balls of the equilibrium ``ld`` (loaded ones shaded, their loads as
+    arrows outside the outer ring, ``load_scale`` mm per N) and the radial load; radii, mm."""
+    r_out = 0.5 * bearing.outside_diameter * _MM if bearing.outside_diameter else None
+    r_orace = 0.5 * bearing.outer_race_diameter * _MM
+    r_irace = 0.5 * bearing.inner_race_diameter * _MM
+    rb = 0.5 * bearing.ball_diameter * _MM
+    r_out = r_out or r_orace + 0.35 * 2 * rb
+    r_bore = 0.5 * bearing.bore * _MM if bearing.bore else max(r_irace - 0.7 * rb, 0.3 * r_irace)
+    rp = 0.5 * bearing.pitch_diameter * _MM
+    s.circle(0.0, 0.0, r_out, fill=_RING_FILL, color=COLORS["outer"], width=2, name="outer ring")
+    s.circle(0.0, 0.0, r_orace, fill="white", color=COLORS["outer"], width=1.5,
+             name="outer raceway")
+    s.circle(0.0, 0.0, r_irace, fill=_RING_FILL, color=COLORS["inner"], width=1.5,
+             name="inner raceway")
+    s.circle(0.0, 0.0, r_bore, fill="white", color=COLORS["inner"], width=2, name="bore")
+    for psi, q in zip(ld.ball_angles, ld.loads, strict=True):
+        c, sn = math.cos(psi), math.sin(psi)
+        s.circle(rp * c, rp * sn, rb, fill=_LOADED_FILL if q > 0 else "white",
+                 color=COLORS["ball"], width=1.5, name="ball")
+        if q > 0:
+            r0 = r_out + 1.0
+            s.line([r0 * c, (r0 + load_scale * q) * c], [r0 * sn, (r0 + load_scale * q) * sn],
+                   color=COLORS["ball"], width=4, name="ball load")
+    s.arrow(0.0, 0.45 * r_bore, 0.0, -0.75 * r_bore, color=INK)
+    s.label(0.0, 0.45 * r_bore, f"<i>F</i><sub>r</sub> = {float(np.hypot(*ld.load[:2])):.0f} N",
+            shift=(0, 10), size=12)
+    # the shaft turns counter-clockwise (its speed f_r), the cage with the balls at f_c
+    rr = 0.72 * r_bore
+    s.arc(0.0, 0.0, rr, 0.8 * math.pi, 1.15 * math.pi, color=COLORS["inner"])
+    a = 1.15 * math.pi
+    s.arrow(rr * math.cos(a - 0.05), rr * math.sin(a - 0.05), rr * math.cos(a + 0.08),
+            rr * math.sin(a + 0.08), color=COLORS["inner"], width=1.5)
+    s.label(-0.42 * r_bore, 0.0, "<i>f</i><sub>r</sub>", color=COLORS["inner"], size=12)
+    k = int(np.argmax(ld.loads))
+    c, sn = math.cos(ld.ball_angles[k]), math.sin(ld.ball_angles[k])
+    tip = r_out + 1.0 + load_scale * float(ld.loads[k])
+    s.label(tip * c, tip * sn, f"<i>Q</i><sub>max</sub> = {float(ld.loads[k]):.0f} N",
+            color=COLORS["ball"], shift=(-48, -8), size=12)
+    return dict(outside=r_out, outer_race=r_orace, inner_race=r_irace, bore=r_bore, pitch=rp,
+                ball=rb)
+
+
+def _spall_mark(s: Sketch, radius_mm: float, start: float, width_m: float, *,
+                opacity: float = 1.0, name: str = "spall") -> None:
+    """A spall: a thick arc on a raceway of radius ``radius_mm`` from ``start`` (rad), its
+    width along the race ``width_m`` (m), to scale (with a minimum visible thickness)."""
+    stop = start + width_m * _MM / radius_mm
+    t = np.linspace(start, stop, 9)
+    color = COLORS["defect"] if opacity >= 1.0 else f"rgba(228,26,28,{opacity:.2f})"
+    s.line(radius_mm * np.cos(t), radius_mm * np.sin(t), color=color, width=_SPALL_WIDTH_PX,
+           name=name)
+
+
+def _period_dimension(s: Sketch, x0: float, x1: float, y: float, text: str) -> None:
+    """A horizontal dimension from x0 to x1 at height y, its text below it (so that it may be
+    longer than the dimension)."""
+    mid = 0.5 * (x0 + x1)
+    s.arrow(mid, y, x0, y, width=1.2)
+    s.arrow(mid, y, x1, y, width=1.2)
+    s.label(0.5 * (x0 + x1), y, text, shift=(0, -14), size=12)
+
+
+def _caption(s: Sketch, x0: float, top: float, step: float, lines) -> None:
+    """Lines of text, left-aligned at x0, the last one ``step`` above ``top``."""
+    for i, text in enumerate(reversed(lines)):
+        s.label(x0, top + (i + 1) * step, text, anchor="left", size=12)
+
+
+def _time_axis(s: Sketch, x0: float, y0: float, length: float, text: str) -> None:
+    s.line([x0, x0 + length], [y0, y0], color=INK, width=1.5, name="time axis")
+    s.arrow(x0 + length, y0, x0 + length + 4.0, y0)
+    s.label(x0 + length + 4.0, y0, text, shift=(0, -14), size=12)
+
+
+def outer_race_defect_drawing(bearing: BallBearing, speed: float, radial_load: float, *,
+                              spall_width: float = 1e-3, spall_angle: float = -0.5 * math.pi,
+                              n_impacts: int = 5, height: int = 380) -> go.Figure:
+    """A spall on the fixed outer race in the load zone, and the impulse train it makes.
+
+    Left, to scale in mm: the bearing's rings and balls at the instant a ball sits on the
+    spall (the cage angle that puts ball 0 on the spall's centre), the loaded balls shaded,
+    their loads (static equilibrium, :func:`rotorlab.load_distribution`, ``radial_load``
+    downwards) as arrows outside the outer ring, and the spall as a red arc of its width on
+    the outer raceway. Right: the impacts, one each time a ball rolls over the spall, every
+    1/BPFO (:func:`rotorlab.bearing_frequencies` at ``speed``), each as a stem whose height is
+    the load of a ball at the spall. The spall does not move, so every impact is alike: lines
+    at n·BPFO and no sidebands. The time axis is drawn to its own scale (its length holds
+    ``n_impacts`` periods); the dimension gives 1/BPFO in ms.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing (outer ring fixed), e.g. ``rotorlab.bearing("6206")``.
+    speed : float
+        Shaft speed, rad/s, > 0.
+    radial_load : float
+        Radial load on the inner ring, N, downwards, > 0.
+    spall_width : float, optional
+        Spall length along the race, m, in (0, πr/4] (r the outer raceway radius); default
+        1e-3.
+    spall_angle : float, optional
+        Where the spall starts on the outer race, rad from +x (default −π/2, the bottom, the
+        middle of the load zone).
+    n_impacts : int, optional
+        Impacts drawn, in [2, 20]; default 5.
+    height : int, optional
+        Figure height, px, in [150, 1200]; default 380.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The drawing, equal scales, lengths in mm.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a BallBearing or ``height`` not an integer.
+    ValueError
+        If an argument is out of its range, naming it.
+    """
+    r_race = _check_drawing_args(bearing, speed, radial_load, spall_width, height, "outer")
+    theta = v.real("spall_angle", spall_angle, "rad")
+    n_impacts = v.integer("n_impacts", n_impacts, 2, 20)
+    freqs = bearing_frequencies(bearing, float(speed))
+    centre = theta + 0.5 * spall_width / r_race
+    ld = load_distribution(bearing, radial_load, cage_angle=centre)
+    q_max = float(ld.loads.max())
+    s = Sketch()
+    r = _bearing_section(s, bearing, ld, load_scale=0.45 * r_race * _MM / q_max)
+    _spall_mark(s, r["outer_race"], theta, spall_width)
+    spot = r["outer_race"] * math.cos(centre), r["outer_race"] * math.sin(centre)
+    s.arrow(spot[0] + 0.7 * r["outside"], spot[1] - 0.1 * r["outside"], *spot,
+            color=COLORS["defect"], width=1.5)
+    s.label(spot[0] + 0.7 * r["outside"], spot[1] - 0.1 * r["outside"],
+            f"spall {spall_width * _MM:.1f} mm", color=COLORS["defect"], shift=(0, -12),
+            size=12)
+    # the impulse train: one impact per ball pass, all of the load of a ball at the spall
+    q_spall = _ball_load_at(bearing, radial_load, centre)
+    x0, y0 = 1.45 * r["outside"] + 2.0, -0.55 * r["outside"]
+    period = 1.0 / float(freqs.bpfo)
+    length, h_max = 2.6 * r["outside"], 1.1 * r["outside"]
+    scale = length / ((n_impacts + 0.5) * period)  # mm per s
+    _time_axis(s, x0, y0, length, "<i>t</i>")
+    tips = []
+    for k in range(n_impacts):
+        x, h = x0 + scale * (k + 0.25) * period, h_max * q_spall / q_max
+        s.line([x, x], [y0, y0 + h], color=COLORS["defect"], width=3, name="impact")
+        tips.append((x, y0 + h))
+    _period_dimension(s, tips[1][0], tips[2][0], y0 - 0.12 * r["outside"],
+                      f"1/BPFO = {1e3 * period:.2f} ms")
+    _caption(s, x0, y0 + h_max, 0.17 * r["outside"], (
+        f"a ball meets the spall every 1/BPFO, BPFO = {float(freqs.bpfo):.2f} Hz",
+        f"each carries <i>Q</i> = {q_spall:.0f} N there: equal impacts",
+        "lines at <i>n</i>·BPFO, no sidebands"))
+    pad = 0.1 * r["outside"]
+    return s.figure(height=height,
+                    xrange=(-r["outside"] - 0.6 * r_race * _MM - pad, x0 + length + 25.0),
+                    yrange=(-r["outside"] - 0.5 * r_race * _MM - pad, 1.25 * r["outside"]))
+
+
+def inner_race_modulation_drawing(bearing: BallBearing, speed: float, radial_load: float, *,
+                                  spall_width: float = 1e-3, spall_angle: float = 0.5 * math.pi,
+                                  revolutions: float = 3.0, positions: int = 8,
+                                  height: int = 380) -> go.Figure:
+    """An inner-race spall carried round through the load zone, and its modulated impacts.
+
+    Left, to scale in mm: the bearing under ``radial_load`` downwards, its loaded balls and
+    their loads, and the load q(ψ) that a ball carries at the angle ψ
+    (:func:`rotorlab.load_distribution` with the cage at ψ) as a shaded lobe outside the outer
+    ring; the spall, turning with the shaft at f_r, drawn at ``positions`` places of one
+    revolution (the first solid). Right: its impacts over ``revolutions`` shaft revolutions, one
+    each time the spall meets a ball, every 1/BPFI (:func:`rotorlab.bearing_frequencies`),
+    each as a stem of the height q at the angle where it happens; the dashed line is q along
+    the spall's path, of period 1/f_r. The impacts are an impulse train at BPFI multiplied by
+    that load function, so their spectrum has lines at n·BPFI ± j·f_r (and the envelope at
+    j·f_r). Outside the load zone a meeting is only a dot: no load, no impact.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing (outer ring fixed).
+    speed : float
+        Shaft speed, rad/s, > 0.
+    radial_load : float
+        Radial load, N, downwards, > 0.
+    spall_width : float, optional
+        Spall length along the inner race, m, in (0, πr/4]; default 1e-3.
+    spall_angle : float, optional
+        Where the spall starts at t = 0, rad from +x (default π/2: at the top, out of the load
+        zone, so the train starts with silence).
+    revolutions : float, optional
+        Shaft revolutions drawn, in [0.5, 6]; default 3.
+    positions : int, optional
+        Places of the spall drawn on the section, in [1, 24]; default 8.
+    height : int, optional
+        Figure height, px, in [150, 1200]; default 380.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The drawing, equal scales, lengths in mm.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a BallBearing or ``height`` not an integer.
+    ValueError
+        If an argument is out of its range, naming it.
+    """
+    r_race = _check_drawing_args(bearing, speed, radial_load, spall_width, height, "inner")
+    theta0 = v.real("spall_angle", spall_angle, "rad")
+    revolutions = v.in_range("revolutions", revolutions, 0.5, 6.0)
+    positions = v.integer("positions", positions, 1, 24)
+    freqs = bearing_frequencies(bearing, float(speed))
+    fr, bpfi = float(freqs.inner_hz), float(freqs.bpfi)
+    ld = load_distribution(bearing, radial_load, cage_angle=-0.5 * math.pi)
+    q_max = float(ld.loads.max())
+    s = Sketch()
+    # the load a ball carries at ψ, drawn as a lobe outside the outer ring
+    r_out = 0.5 * (bearing.outside_diameter or bearing.outer_race_diameter) * _MM
+    lobe_scale = 0.45 * 0.5 * bearing.outer_race_diameter * _MM / q_max
+    psi = np.linspace(-math.pi, math.pi, 145)
+    q_psi = np.array([_ball_load_at(bearing, radial_load, p) for p in psi])
+    base = r_out + 1.0
+    on = q_psi > 0
+    if on.any():
+        p, q = psi[on], q_psi[on]
+        s.polygon(np.concatenate([(base + lobe_scale * q) * np.cos(p), base * np.cos(p[::-1])]),
+                  np.concatenate([(base + lobe_scale * q) * np.sin(p), base * np.sin(p[::-1])]),
+                  fill="rgba(255,127,14,0.18)", color=COLORS["ball"], width=1, name="load lobe")
+    r = _bearing_section(s, bearing, ld, load_scale=lobe_scale)
+    side = -0.5 * math.pi + 0.55
+    s.label((base + 0.5 * lobe_scale * q_max) * math.cos(side),
+            (base + 0.5 * lobe_scale * q_max) * math.sin(side), "<i>q</i>(ψ)",
+            color=COLORS["ball"], shift=(14, 0), size=12)
+    for k in range(positions):
+        _spall_mark(s, r["inner_race"], theta0 + 2 * math.pi * k / positions, spall_width,
+                    opacity=1.0 if k == 0 else 0.35, name="spall" if k == 0 else "spall later")
+    # the impacts: the spall meets ball j when θ₀ + ω t = ψ_j(t); ball 0 on it at t = 0
+    centre0 = theta0 + 0.5 * spall_width / r_race
+    duration = revolutions / fr
+    meetings = np.arange(0.0, duration, 1.0 / bpfi)
+    x0, y0 = 1.45 * r["outside"] + 2.0, -0.55 * r["outside"]
+    length, h_max = 2.6 * r["outside"], 1.1 * r["outside"]
+    scale = length / duration
+    _time_axis(s, x0, y0, length, "<i>t</i>")
+    t_fine = np.linspace(0.0, duration, 481)  # q along the path: the lobe's q(ψ), interpolated
+    q_fine = np.interp(centre0 + 2 * math.pi * fr * t_fine, psi, q_psi, period=2 * math.pi)
+    s.line(x0 + scale * t_fine, y0 + h_max * q_fine / q_max, color=COLORS["ball"], width=1.5,
+           dash="dash", name="load along the spall's path")
+    for t in meetings:
+        q = _ball_load_at(bearing, radial_load, centre0 + 2 * math.pi * fr * t)
+        x = x0 + scale * t
+        if q > 0:
+            s.line([x, x], [y0, y0 + h_max * q / q_max], color=COLORS["defect"], width=3,
+                   name="impact")
+        else:
+            s.circle(x, y0, 0.012 * length, fill=COLORS["defect"], color=COLORS["defect"],
+                     width=1, name="unloaded meeting")
+    _period_dimension(s, x0, x0 + scale / fr, y0 - 0.12 * r["outside"],
+                      f"1/<i>f</i><sub>r</sub> = {1e3 / fr:.2f} ms")
+    _caption(s, x0, y0 + h_max, 0.17 * r["outside"], (
+        f"a ball meets the spall every 1/BPFI, BPFI = {bpfi:.2f} Hz",
+        f"its load repeats every shaft turn, <i>f</i><sub>r</sub> = {fr:.2f} Hz",
+        "lines at <i>n</i>·BPFI ± <i>j</i>·<i>f</i><sub>r</sub>"))
+    pad = 0.1 * r["outside"]
+    reach = base + lobe_scale * q_max
+    return s.figure(height=height, xrange=(-reach - pad, x0 + length + 25.0),
+                    yrange=(-reach - pad - 4.0, 1.25 * r["outside"]))

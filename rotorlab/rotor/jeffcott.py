@@ -233,7 +233,12 @@ class JeffcottRotor:
         f = self.mass * self.eccentricity * w**2
         dx = self.stiffness_x - self.mass * w**2 + 1j * self.damping * w
         dy = self.stiffness_y - self.mass * w**2 + 1j * self.damping * w
-        if np.any(dx == 0) or np.any(dy == 0):
+        # |k − mΩ²| at the rounding level of its terms: the speed is the critical speed in
+        # floating point, and 1/(k − mΩ²) would be a number made of rounding errors
+        rounding = 64 * np.finfo(float).eps
+        level_x = rounding * (self.stiffness_x + self.mass * w**2)
+        level_y = rounding * (self.stiffness_y + self.mass * w**2)
+        if np.any(np.abs(dx) <= level_x) or np.any(np.abs(dy) <= level_y):
             raise ValueError("an undamped Jeffcott rotor has no steady response exactly at its "
                              "critical speed; add damping or step around it")
         return f / dx, -1j * f / dy

@@ -23,11 +23,12 @@ from ._integrate import add_scaled, motion_at, unbalance_force
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _rotor_frame(t, theta0, bearings, profiles, order_forces, motion, cs, sn, fu, offsets):
+def _rotor_frame(t, theta0, bearings, profiles, order_forces, motion, cs, sn, fu, offsets,
+                 frame):
     """Everything a rotor stage needs that depends on time only, written into ``cs``, ``sn``
     (n_b,: cosine and sine of each bearing's cage angle), ``fu`` (n_u, 2: each order force,
-    N) and, with defects, ``offsets`` (n_b, max Z: each ball's profile offset, m). Returns
-    the shaft angle θ (rad) and speed ω (rad/s) at time t (s)."""
+    N) and, with defects, ``offsets[frame]`` (n_b, max Z: each ball's profile offset, m).
+    Returns the shaft angle θ (rad) and speed ω (rad/s) at time t (s)."""
     turned, w, wdot = motion_at(t, motion)
     theta = theta0 + turned
     for b in range(len(bearings)):
@@ -36,7 +37,7 @@ def _rotor_frame(t, theta0, bearings, profiles, order_forces, motion, cs, sn, fu
         cs[b] = math.cos(cage)
         sn[b] = math.sin(cage)
         if offsets is not None:  # None, like profiles, for perfect races: compiled away
-            profile_offsets(cage, theta, bearing, profiles[b], offsets[b])
+            profile_offsets(cage, theta, bearing, profiles[b], offsets[frame, b])
     for u in range(order_forces.order.shape[0]):
         order = order_forces.order[u]
         fx, fy = unbalance_force(order_forces.mass_radius[u],
@@ -50,9 +51,10 @@ def _rotor_frame(t, theta0, bearings, profiles, order_forces, motion, cs, sn, fu
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _rotor_stage(s, w, cs, sn, fu, offsets, rotor, bearings, order_forces, acc, ds, fb, q):
+def _rotor_stage(s, w, cs, sn, fu, offsets, frame, rotor, bearings, order_forces, acc, ds, fb,
+                 q):
     """Derivative ``ds`` of the rotor state ``s`` at a time whose frame is (ω, cs, sn, fu,
-    offsets; ``offsets`` None for perfect races): q̈ = M⁻¹f₀ − (M⁻¹K) q − (M⁻¹C + ω M⁻¹G) q̇
+    offsets[frame]; ``offsets`` None for perfect races): q̈ = M⁻¹f₀ − (M⁻¹K) q − (M⁻¹C + ω M⁻¹G) q̇
     + M⁻¹(bearing and order forces). ``fb`` (n_b, 2) receives the bearing forces on the
     shaft (N); ``acc`` (n,) and ``q`` (max Z,) are scratch."""
     n = rotor.stiffness.shape[0]
@@ -82,7 +84,7 @@ def _rotor_stage(s, w, cs, sn, fu, offsets, rotor, bearings, order_forces, acc, 
         if offsets is None:
             fx, fy = ball_forces(rx, ry, rvx, rvy, cs[b], sn[b], bearing, None, q)
         else:
-            fx, fy = ball_forces(rx, ry, rvx, rvy, cs[b], sn[b], bearing, offsets[b], q)
+            fx, fy = ball_forces(rx, ry, rvx, rvy, cs[b], sn[b], bearing, offsets[frame, b], q)
         fb[b, 0] = fx
         fb[b, 1] = fy
         for i in range(n):
@@ -105,16 +107,15 @@ def _rotor_stage(s, w, cs, sn, fu, offsets, rotor, bearings, order_forces, acc, 
 
 @njit(cache=True, error_model="numpy")
 def integrate_rotor(s0, theta0, t_out, first, last, n_sub, rotor, bearings, profiles,
-                    order_forces, motion, offsets_mid, offsets_end, states, forces,
-                    housing_acc):
+                    order_forces, motion, offsets, states, forces, housing_acc):
     """RK4 for the reduced rotor on its ball bearings from the state ``s0`` at
     ``t_out[first]`` to ``t_out[last]`` (s), ``n_sub`` steps per output interval; writes
     samples ``first`` … ``last`` of the state ``states`` (n_s, n_t), the bearing forces on
     the shaft ``forces`` (n_b, 2, n_t) in N and the housing accelerations ``housing_acc``
     (n_b, 2, n_t) in m/s². ``bearings`` is a tuple of :class:`BearingParams`, ``profiles``
-    a tuple of their :class:`RaceProfile`; ``offsets_mid`` and ``offsets_end`` (n_b,
-    max Z) receive the balls' profile offsets at the middle and the end of each step. For
-    perfect races all three are None, and numba compiles the kernel without the profile
+    a tuple of their :class:`RaceProfile`; ``offsets`` (2, n_b, max Z) receives the balls'
+    profile offsets at the middle (row 0) and the end (row 1) of each step. For perfect
+    races both are None, and numba compiles the kernel without the profile
     code (the caller chooses: numba would compile both branches of a test here).
 
     As :func:`rotorlab.sim._bearing_kernel.integrate_rk4`: the shaft angle is prescribed,
@@ -122,7 +123,9 @@ def integrate_rotor(s0, theta0, t_out, first, last, n_sub, rotor, bearings, prof
     from a later sample is the same arithmetic), stages 2 and 3 share their time-only
     frame, and the derivative at the end of a step is the next step's first stage and, at
     an output time, the sample's accelerations and forces. The stage and the frame are
-    inlined: as separate functions they made the run-up 1.6 times slower."""
+    inlined (as separate functions they made the run-up 1.6 times slower), each at one call
+    site in the step: numba copies an inlined function into every place that calls it, and
+    five copies of the stage took twice as long to compile as the whole kernel does now."""
     n_s = s0.shape[0]
     n = rotor.stiffness.shape[0]
     n_b = len(bearings)
@@ -136,44 +139,55 @@ def integrate_rotor(s0, theta0, t_out, first, last, n_sub, rotor, bearings, prof
     acc = np.empty(n)
     fb = np.empty((n_b, 2))
     q = np.empty(z)
-    cos_end = np.empty(n_b)
-    sin_end = np.empty(n_b)
-    fu_end = np.empty((n_u, 2))
-    cos_mid = np.empty(n_b)
-    sin_mid = np.empty(n_b)
-    fu_mid = np.empty((n_u, 2))
-    theta_end, w_end = _rotor_frame(t_out[first], theta0, bearings, profiles, order_forces,
-                                    motion, cos_end, sin_end, fu_end, offsets_end)
-    s[n_s - 1] = theta_end
-    _rotor_stage(s, w_end, cos_end, sin_end, fu_end, offsets_end, rotor, bearings,
-                 order_forces, acc, ks[0], fb, q)
-    for i in range(first, last + 1):
-        if i > first:
+    # the time-only frames: row 0 the middle of a step, row 1 its end
+    cs = np.empty((2, n_b))
+    sn = np.empty((2, n_b))
+    fu = np.empty((2, n_u, 2))
+    speed = np.empty(2)
+    theta_end = 0.0
+    h = 0.0
+    t = t_out[first]
+    # step "-1" evaluates the first sample's derivative only; each later step evaluates
+    # its frames, its three inner stages and the derivative at its end (the next step's
+    # first stage), each at one call site
+    i = first
+    sub = -1
+    while i <= last:
+        if sub >= 0:
             h = (t_out[i] - t_out[i - 1]) / n_sub
-            t = t_out[i - 1]
-            for sub in range(n_sub):
-                _, w_mid = _rotor_frame(t + 0.5 * h, theta0, bearings, profiles, order_forces,
-                                        motion, cos_mid, sin_mid, fu_mid, offsets_mid)
-                # the end of the last substep is the output time itself
-                t_end = t_out[i] if sub == n_sub - 1 else t + h
-                theta_end, w_end = _rotor_frame(t_end, theta0, bearings, profiles,
-                                                order_forces, motion, cos_end, sin_end, fu_end,
-                                                offsets_end)
-                add_scaled(tmp, s, 0.5 * h, ks[0])
-                _rotor_stage(tmp, w_mid, cos_mid, sin_mid, fu_mid, offsets_mid, rotor,
-                             bearings, order_forces, acc, ks[1], fb, q)
-                add_scaled(tmp, s, 0.5 * h, ks[1])
-                _rotor_stage(tmp, w_mid, cos_mid, sin_mid, fu_mid, offsets_mid, rotor,
-                             bearings, order_forces, acc, ks[2], fb, q)
-                add_scaled(tmp, s, h, ks[2])
-                _rotor_stage(tmp, w_end, cos_end, sin_end, fu_end, offsets_end, rotor,
-                             bearings, order_forces, acc, ks[3], fb, q)
-                for m in range(n_s - 1):  # the shaft angle is not integrated
-                    s[m] += h / 6.0 * (ks[0, m] + 2.0 * ks[1, m] + 2.0 * ks[2, m] + ks[3, m])
+            t = t_out[i - 1] + sub * h
+        for f in range(0 if sub >= 0 else 1, 2):
+            if f == 0:
+                t_f = t + 0.5 * h
+            else:  # the end of the last substep is the output time itself
+                t_f = t_out[i] if sub < 0 or sub == n_sub - 1 else t + h
+            theta_f, w_f = _rotor_frame(t_f, theta0, bearings, profiles, order_forces, motion,
+                                        cs[f], sn[f], fu[f], offsets, f)
+            speed[f] = w_f
+            if f == 1:
+                theta_end = theta_f
+        for stage in range(1 if sub >= 0 else 4, 5):
+            if stage < 4:  # s + c·h·k at stage 2, 3, 4: c = 1/2, 1/2, 1
+                add_scaled(tmp, s, (0.5 if stage < 3 else 1.0) * h, ks[stage - 1])
+                point = tmp
+            else:  # the step's end: the new state, and its derivative is the next k1
+                if sub >= 0:
+                    for m in range(n_s - 1):  # the shaft angle is not integrated
+                        s[m] += h / 6.0 * (ks[0, m] + 2.0 * ks[1, m] + 2.0 * ks[2, m]
+                                           + ks[3, m])
                 s[n_s - 1] = theta_end
-                t += h
-                _rotor_stage(s, w_end, cos_end, sin_end, fu_end, offsets_end, rotor, bearings,
-                             order_forces, acc, ks[0], fb, q)
+                point = s
+            f = 0 if stage < 3 else 1
+            _rotor_stage(point, speed[f], cs[f], sn[f], fu[f], offsets, f, rotor, bearings,
+                         order_forces, acc, ks[stage % 4], fb, q)
+        if sub < 0 or sub == n_sub - 1:  # an output time: record it, go to the next
+            sub = 0 if sub < 0 else sub
+            record = True
+        else:
+            sub += 1
+            record = False
+        if not record:
+            continue
         for m in range(n_s):
             states[m, i] = s[m]
         for b in range(n_b):
@@ -181,6 +195,8 @@ def integrate_rotor(s0, theta0, t_out, first, last, n_sub, rotor, bearings, prof
             forces[b, 1, i] = fb[b, 1]
             housing_acc[b, 0, i] = ks[0, 2 * n + 4 * b + 2]
             housing_acc[b, 1, i] = ks[0, 2 * n + 4 * b + 3]
+        i += 1
+        sub = 0
     return 0
 
 

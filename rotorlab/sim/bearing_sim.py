@@ -39,8 +39,28 @@ MAX_STEPS = 2_000_000_000
 
 
 def sample_count(duration: float, fs: float) -> int:
-    """round(duration × fs) + 1 output samples; refused (naming both) when that product is
-    beyond any record (it would overflow the integer conversion)."""
+    """Number of output samples of a record: round(duration × fs) + 1.
+
+    A product beyond any record (it would overflow the integer conversion) is refused, naming
+    both arguments. The arguments are not checked otherwise: the callers have validated them.
+
+    Parameters
+    ----------
+    duration : float
+        Record length, s (> 0, as the callers check).
+    fs : float
+        Sampling rate, Hz (> 0, as the callers check).
+
+    Returns
+    -------
+    int
+        round(duration × fs) + 1, at least 1.
+
+    Raises
+    ------
+    ValueError
+        If duration × fs exceeds :data:`MAX_STEPS` (2e9) or is not a number.
+    """
     span = duration * fs
     if not span <= MAX_STEPS:
         raise ValueError(f"duration={duration:.6g} s at fs={fs:.6g} Hz gives {span:.3g} "
@@ -50,8 +70,26 @@ def sample_count(duration: float, fs: float) -> int:
 
 
 def check_steps(n_sub: int, n_t: int, fs: float) -> None:
-    """Refuse a fixed-step run that needs more than MAX_SUBSTEPS substeps per sample (the
-    contact stiffness or damping against ``fs``) or more than MAX_STEPS steps in all."""
+    """Refuse a fixed-step (RK4) run that is too fine or too long.
+
+    Too fine: more than :data:`MAX_SUBSTEPS` substeps per sample (the contact stiffness or
+    damping against ``fs``); too long: more than :data:`MAX_STEPS` steps in all.
+
+    Parameters
+    ----------
+    n_sub : int
+        RK4 substeps per output sample, ≥ 1.
+    n_t : int
+        Number of output samples, ≥ 1.
+    fs : float
+        Sampling rate, Hz; only named in the message.
+
+    Raises
+    ------
+    ValueError
+        If ``n_sub`` > :data:`MAX_SUBSTEPS` (100 000) or (``n_t`` − 1) × ``n_sub`` >
+        :data:`MAX_STEPS` (2e9).
+    """
     if n_sub > MAX_SUBSTEPS:
         raise ValueError(
             f"fs={fs:.6g} Hz: a stable RK4 step needs {n_sub:.3g} substeps per sample (at most "
@@ -71,13 +109,45 @@ DEFAULT_CONTACT_DAMPING = 200.0
 
 @dataclass(frozen=True)
 class BearingSimulation:
-    """Result of :func:`simulate_bearing`. Arrays have time as the last axis.
+    """Time record of a simulated ball bearing.
 
-    time (n_t,) s; displacement, velocity, acceleration (2, n_t) of the journal in x, y
-    (m, m/s, m/s²); housing_displacement, housing_acceleration (2, n_t) or None;
-    ball_forces (Z, n_t) N; shaft_angle and cage_angle (n_t,) rad; fs (Hz); frequencies —
-    the kinematic frequencies at the mean speed, with the simulation's slip; stats —
-    integrator counters; elapsed — wall time of the integration (s)."""
+    Made by :func:`simulate_bearing`. Arrays have time as the last axis; Z is the number of
+    balls. With ``oversample`` > 1 the displacements, velocities and accelerations are
+    low-pass filtered and decimated (an acquisition system's anti-aliasing filter); the ball
+    forces and the angles are point samples.
+
+    Attributes
+    ----------
+    time : ndarray
+        (n_t,) sample times, s, from 0.
+    displacement : ndarray
+        (2, n_t) journal (inner ring) displacement in x, y, m.
+    velocity : ndarray
+        (2, n_t) journal velocity in x, y, m/s.
+    acceleration : ndarray
+        (2, n_t) journal acceleration in x, y, m/s².
+    housing_displacement : ndarray or None
+        (2, n_t) housing displacement in x, y, m; None without a housing (outer ring fixed).
+    housing_acceleration : ndarray or None
+        (2, n_t) housing acceleration in x, y, m/s²; None without a housing.
+    ball_forces : ndarray
+        (Z, n_t) contact force of each ball, N.
+    shaft_angle : ndarray
+        (n_t,) shaft angle, rad.
+    cage_angle : ndarray
+        (n_t,) cage angle, rad.
+    fs : float
+        Sampling rate of the record, Hz (the ``fs`` asked for).
+    frequencies : BearingFrequencies
+        The kinematic frequencies at the mean speed, with the simulation's slip.
+    method : str
+        The integrator used, "rk4" or "dopri5".
+    stats : dict
+        Integrator counters: "substeps" (per sample) and "steps" (in all) for RK4;
+        "accepted", "rejected" (steps) and "smallest_step" (s) for dopri5.
+    elapsed : float
+        Wall time of the integration, s.
+    """
 
     time: np.ndarray
     displacement: np.ndarray
@@ -96,7 +166,7 @@ class BearingSimulation:
 
     @property
     def speed(self) -> np.ndarray:
-        """Shaft speed (rad/s) at every sample, from the shaft angle."""
+        """(n_t,) shaft speed at every sample, rad/s, from the shaft angle (its gradient)."""
         return np.gradient(self.shaft_angle, self.time)
 
 
@@ -134,29 +204,112 @@ def simulate_bearing(
     initial_velocity=(0.0, 0.0),
     oversample: int = 1,
 ) -> BearingSimulation:
-    """Simulate ``bearing`` (outer ring fixed) carrying a journal of ``journal_mass`` (kg).
+    """Nonlinear time simulation of a ball bearing carrying a journal (the inner ring).
 
-    speed : rad/s, or a :class:`SpeedProfile`; radial_load : N, constant, towards
-    ``load_angle`` (default −y); duration : s; fs : output sampling rate, Hz.
-    defects : :class:`Spall` list; waviness : :class:`Waviness` list.
-    unbalance : mass × radius (kg·m) turning with the shaft.
-    contact_damping : N·s/m per loaded contact (default 200; the thesis used 100 N·s/mm,
-    ``THESIS_CONTACT_DAMPING``, with the much heavier rotor of its rig).
-    slip : fraction by which the cage lags its no-slip speed, 0 ≤ slip < 0.5 (measured cage
-    slip in loaded ball bearings is a few per cent).
-    housing : the :class:`rotorlab.Housing` the outer ring sits in (its mass on its springs),
-    or None (outer ring fixed).
-    method : "rk4" (fixed step, ``substeps`` per sample, chosen from the contact stiffness
-    and damping when None) or "dopri5" (adaptive, ``rtol``, ``atol`` in m).
-    max_frequency, resolution : Hz you intend to analyse; they are checked against fs/2 and
-    1/duration. The journal starts at its static equilibrium, moving at
-    ``initial_velocity`` (m/s, x and y) — a kick for free-vibration studies.
-    oversample : integrate and sample at ``oversample × fs``, then low-pass the
-    displacements, velocities and accelerations at 0.8 × fs/2 and keep every
-    ``oversample``-th sample (:func:`rotorlab.signal.anti_alias_decimate`), as an
-    acquisition system's anti-aliasing filter does. Without it the signals are the state at
-    the sample instants, and the content of sharp impacts above fs/2 folds back below it.
-    Ball forces, shaft and cage angles stay point samples. Default 1 (no filter).
+    The journal of ``journal_mass`` sits on the Z Hertzian ball contacts of ``bearing``, with
+    its clearance; the outer ring is fixed, or sits in a ``housing``. A constant radial load,
+    an unbalance turning with the shaft, spalls and race waviness drive it. The journal
+    starts at its static equilibrium, moving at ``initial_velocity`` (a kick for
+    free-vibration studies). The physics is in :mod:`rotorlab.sim._bearing_kernel`.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing (its clearance, geometry and material).
+    speed : float or SpeedProfile
+        Shaft speed, rad/s, finite and ≥ 0; or a :class:`SpeedProfile`.
+    radial_load : float
+        Constant radial load on the journal, N, finite and ≥ 0, towards ``load_angle``.
+    duration : float
+        Record length, s, > 0.
+    fs : float
+        Output sampling rate, Hz, > 0. duration × fs must give at least 2 samples
+        (round(duration × fs) + 1) and at most 2e9 (:data:`MAX_STEPS`), and the record (at
+        ``oversample`` × fs, 13 + Z floats a sample) at most 2 GiB.
+    defects : list or tuple of Spall, optional
+        The spalls (default none); each must be narrower than its race's circumference (a
+        ball spall: than half the ball's).
+    waviness : list or tuple of Waviness, optional
+        The race waviness (default none).
+    load_angle : float, optional
+        Direction of the load, rad from +x towards +y, any finite value; default −π/2 (−y).
+    unbalance : float, optional
+        Mass × radius turning with the shaft, kg·m, 0 or in [1e-21, 1e9]; default 0.
+    unbalance_phase : float, optional
+        Angle of the unbalance at t = 0, rad from +x, any finite value; default 0.
+    journal_mass : float, optional
+        Mass of the journal, kg, in [1e-21, 1e9]; default 1.
+    journal_damping : float, optional
+        Damping of the journal to ground, N·s/m, 0 or in [1e-15, 1e15]; default 0.
+    journal_stiffness : float, optional
+        Stiffness of the journal to ground (a soft parallel path), N/m, 0 or in
+        [1e-15, 1e15]; default 0.
+    contact_damping : float, optional
+        Damping per loaded contact (acting only while a ball touches), N·s/m, 0 or in
+        [1e-15, 1e15]; default 200 (:data:`DEFAULT_CONTACT_DAMPING`). The thesis used
+        100 N·s/mm (:data:`THESIS_CONTACT_DAMPING`) with the much heavier rotor of its rig.
+    housing : Housing or None, optional
+        The :class:`rotorlab.Housing` the outer ring sits in (its mass on its springs), or
+        None (default: outer ring fixed).
+    slip : float, optional
+        Fraction by which the cage lags its no-slip speed, in [0, 0.5); default 0 (measured
+        cage slip in loaded ball bearings is a few per cent).
+    method : {"rk4", "dopri5"}, optional
+        "rk4" (default): fixed step, ``substeps`` per sample; "dopri5": adaptive, to
+        ``rtol`` and ``atol``.
+    substeps : int or None, optional
+        RK4 substeps per sample (of the integration rate ``oversample`` × fs), in
+        [1, 100000]; None (default) chooses them from the contact stiffness and damping
+        (h × rate ≤ 0.3). Used (and checked) by "rk4" only.
+    rtol : float, optional
+        Relative tolerance of "dopri5", > 0; default 1e-7. Used (and checked) by "dopri5"
+        only.
+    atol : float, optional
+        Absolute tolerance of "dopri5" on the displacements, m, > 0 (× 1e4 on the
+        velocities, a 10⁴ rad/s scale); default 1e-12. Used (and checked) by "dopri5" only.
+    max_frequency : float or None, optional
+        The highest frequency you intend to analyse, Hz, > 0: fs must be at least twice it
+        (Nyquist). None (default): not checked.
+    resolution : float or None, optional
+        The frequency resolution you intend, Hz, > 0: duration must be at least
+        1/resolution. None (default): not checked.
+    cage_angle : float, optional
+        Cage angle at t = 0, rad, any finite value; default 0.
+    initial_velocity : sequence of 2 floats, optional
+        Initial velocity of the journal (x, y), m/s, finite; default (0, 0).
+    oversample : int, optional
+        In [1, 64]; default 1 (no filter). Integrate and sample at ``oversample`` × fs, then
+        low-pass the displacements, velocities and accelerations at 0.8 × fs/2 and keep
+        every ``oversample``-th sample (:func:`rotorlab.signal.anti_alias_decimate`), as an
+        acquisition system's anti-aliasing filter does. Without it the signals are the state
+        at the sample instants, and the content of sharp impacts above fs/2 folds back below
+        it. Ball forces, shaft and cage angles stay point samples.
+
+    Returns
+    -------
+    BearingSimulation
+        The record: journal and housing motion, ball forces, angles, kinematic frequencies.
+
+    Raises
+    ------
+    TypeError
+        If ``bearing`` is not a :class:`BallBearing`, ``housing`` not a
+        :class:`rotorlab.Housing`, ``defects`` or ``waviness`` not a list of
+        :class:`Spall` or :class:`Waviness`, or an argument has the wrong type (a bool or a
+        string for a number, a float for an integer).
+    ValueError
+        If an argument lies outside its range; fs is below 2 × ``max_frequency`` or the
+        record shorter than 1/``resolution``; the record has fewer than 2 samples or more
+        than 2e9, or needs more than 2 GiB; a stable RK4 step needs more than 100 000
+        substeps per sample or 2e9 steps in all; a spall is wider than its race; the
+        dopri5 step falls below 1e-14 s; or the integration diverges (a non-finite state).
+
+    Warns
+    -----
+    UserWarning
+        With ``radial_load`` = 0, no unbalance and a positive clearance: no ball touches the
+        races, the journal floats inside the clearance (the result is the unloaded rest
+        state).
     """
     v.instance("bearing", bearing, BallBearing)
     profile = _profile(speed)

@@ -13,15 +13,33 @@ SPALL_PLACES = ("outer", "inner", "ball")
 
 @dataclass(frozen=True)
 class Spall:
-    """A localised spall on the ``place`` "outer" race (fixed in space), "inner" race (turns
-    with the shaft) or a "ball" (ball 0; turns with the ball's spin and strikes both races).
+    """A localised spall on a race or a ball.
 
-    ``angle`` (rad) places its start: on the outer race from +x, on the inner race from +x at
-    t = 0, on the ball from the outward radial direction at t = 0. ``width`` (m) is the arc
-    length along the rolling direction, ``depth`` (m) its depth. As a ball crosses it the
-    ball's centre can drop only as far as the edges allow, R − √(R² − s²) at distance s from
-    the nearer edge (R the ball radius), and at most ``depth``: a gradual entry and a sharp
-    strike at the exit edge, with the finite ball size accounted for."""
+    As a ball crosses it the ball's centre can drop only as far as the edges allow,
+    R − √(R² − s²) at distance s from the nearer edge (R the ball radius), and at most
+    ``depth``: a gradual entry and a sharp strike at the exit edge, with the finite ball size
+    accounted for. The simulations also check that it fits: narrower than its race's
+    circumference, or than half the ball's.
+
+    Parameters
+    ----------
+    place : {"outer", "inner", "ball"}
+        "outer" race (fixed in space), "inner" race (turns with the shaft) or a "ball"
+        (ball 0; turns with the ball's spin and strikes both races).
+    width : float
+        Arc length along the rolling direction, m, in [1e-30, 1].
+    depth : float
+        Depth, m, 0 or in [1e-32, 1e-2].
+    angle : float, optional
+        Where the spall starts, rad, any finite value: on the outer race from +x, on the
+        inner race from +x at t = 0, on the ball from the outward radial direction at t = 0;
+        default −π/2.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
+    """
 
     place: str
     width: float
@@ -37,8 +55,30 @@ class Spall:
 
 @dataclass(frozen=True)
 class Waviness:
-    """Race waviness: radial profile Σ aₙ cos(n φ + φₙ) on the ``place`` "outer" or "inner"
-    race, ``orders`` n (integers ≥ 1), ``amplitudes`` aₙ (m), ``phases`` φₙ (rad)."""
+    """Race waviness: the radial profile Σ aₙ cos(n φ + φₙ) of one race.
+
+    The fields are stored as tuples (``orders`` of int, the others of float).
+
+    Parameters
+    ----------
+    place : {"outer", "inner"}
+        The race.
+    orders : sequence of int
+        The lobe counts n per turn (a list, tuple or array), each an integer in
+        [1, 10000] (integral floats accepted).
+    amplitudes : sequence of float
+        aₙ, m, each 0 or in [1e-32, 1e-2].
+    phases : sequence of float or None, optional
+        φₙ, rad, finite; None or empty (default): all 0.
+
+    Raises
+    ------
+    TypeError
+        If ``orders``, ``amplitudes`` or ``phases`` is not a sequence, or an entry has the
+        wrong type.
+    ValueError
+        If an entry lies outside its range, or the sequences differ in length.
+    """
 
     place: str
     orders: tuple

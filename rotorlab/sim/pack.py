@@ -37,8 +37,21 @@ NO_HOUSING = HousingParams(False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 def pack_housing(housing: Housing | None, load=(0.0, 0.0)) -> HousingParams:
-    """The housing an outer ring sits in (None: fixed), with a constant ``load`` (N, x and
-    y) on it."""
+    """The :class:`HousingParams` of the housing an outer ring sits in.
+
+    Parameters
+    ----------
+    housing : Housing or None
+        The housing (validated on construction), or None: the outer ring is fixed.
+    load : sequence of 2 floats, optional
+        Constant force on the housing (x, y), N (its weight in a rotor run); default (0, 0).
+        Not checked.
+
+    Returns
+    -------
+    HousingParams
+        Its mass, stiffness, damping and load as floats; :data:`NO_HOUSING` for None.
+    """
     if housing is None:
         return NO_HOUSING
     return HousingParams(True, float(housing.mass), float(housing.kxx), float(housing.kyy),
@@ -48,8 +61,29 @@ def pack_housing(housing: Housing | None, load=(0.0, 0.0)) -> HousingParams:
 
 def pack_bearing(bearing: BallBearing, *, contact_damping: float, slip: float,
                  cage_angle: float, housing: HousingParams) -> BearingParams:
-    """The :class:`BearingParams` of ``bearing`` (outer ring fixed or in ``housing``), its
-    cage lagging by the fraction ``slip`` and at ``cage_angle`` (rad) at θ = 0."""
+    """The :class:`BearingParams` of a ball bearing.
+
+    The arguments are not checked: the simulations validate them first.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing.
+    contact_damping : float
+        Damping per loaded contact, N·s/m.
+    slip : float
+        Fraction by which the cage lags its no-slip speed (the simulations allow [0, 0.5)).
+    cage_angle : float
+        Cage angle at shaft angle θ = 0, rad.
+    housing : HousingParams
+        The housing of its outer ring (:func:`pack_housing`; :data:`NO_HOUSING`: fixed).
+
+    Returns
+    -------
+    BearingParams
+        Clearance, ball stiffness, damping, ball pitch, cage and ball-spin ratios (outer
+        ring fixed, slip included), radii and housing.
+    """
     gamma = bearing.diameter_ratio
     z = bearing.n_balls
     pitch = 2.0 * np.pi * np.arange(z) / z  # each ball's angle ahead of ball 0
@@ -73,13 +107,47 @@ def pack_bearing(bearing: BallBearing, *, contact_damping: float, slip: float,
 
 def pack_journal(*, mass: float, damping: float, stiffness: float, load, unbalance: float,
                  unbalance_phase: float) -> Journal:
-    """The :class:`Journal` of a bearing simulation; ``load`` (N, x and y)."""
+    """The :class:`Journal` of a bearing simulation.
+
+    The arguments are not checked: :func:`~rotorlab.sim.simulate_bearing` validates them.
+
+    Parameters
+    ----------
+    mass : float
+        Journal mass, kg.
+    damping : float
+        Damping to ground, N·s/m.
+    stiffness : float
+        Stiffness to ground, N/m.
+    load : sequence of 2 floats
+        Constant load (x, y), N.
+    unbalance : float
+        Mass × radius turning with the shaft, kg·m.
+    unbalance_phase : float
+        Its angle at θ = 0, rad.
+
+    Returns
+    -------
+    Journal
+        The same values as floats.
+    """
     return Journal(float(mass), float(damping), float(stiffness), float(load[0]),
                    float(load[1]), float(unbalance), float(unbalance_phase))
 
 
 def pack_motion(profile: SpeedProfile) -> ShaftMotion:
-    """The :class:`ShaftMotion` of a speed profile."""
+    """The :class:`ShaftMotion` of a speed profile.
+
+    Parameters
+    ----------
+    profile : SpeedProfile
+        The speed profile.
+
+    Returns
+    -------
+    ShaftMotion
+        Its breakpoint times (s), speeds (rad/s) and angles (rad), contiguous float64.
+    """
     # contiguous float64 whatever the caller gave: another array layout is another compilation
     return ShaftMotion(np.ascontiguousarray(profile.times, dtype=float),
                        np.ascontiguousarray(profile.speeds, dtype=float),
@@ -88,8 +156,36 @@ def pack_motion(profile: SpeedProfile) -> ShaftMotion:
 
 def pack_profile(bearing: BallBearing, defects=(), waviness=(), *,
                  name: str = "defects") -> RaceProfile:
-    """The :class:`RaceProfile` of ``bearing`` with its spalls ``defects`` and its
-    ``waviness``; checks each spall fits its race or ball (errors name ``name``)."""
+    """The :class:`RaceProfile` of a bearing with its spalls and its waviness.
+
+    Checks each spall fits its race or ball.
+
+    Parameters
+    ----------
+    bearing : BallBearing
+        The bearing (its race and ball diameters size the spalls' limits).
+    defects : iterable of Spall, optional
+        The spalls (default none); each narrower than its race's circumference, or a ball
+        spall than half the ball's.
+    waviness : iterable of Waviness, optional
+        The waviness of its races (default none).
+    name : str, optional
+        What the errors call ``defects`` (default "defects").
+
+    Returns
+    -------
+    RaceProfile
+        One entry per spall, and one per waviness term (per order of each
+        :class:`Waviness`).
+
+    Raises
+    ------
+    TypeError
+        If an entry of ``defects`` is not a :class:`Spall` or one of ``waviness`` not a
+        :class:`Waviness`.
+    ValueError
+        If a spall is too wide for its race or ball.
+    """
     spalls = []
     for i, d in enumerate(defects):
         if not isinstance(d, Spall):
@@ -125,15 +221,41 @@ def _column(rows, k: int, dtype=float) -> np.ndarray:
 
 
 def is_perfect(profile: RaceProfile) -> bool:
-    """True when ``profile`` has neither a spall nor waviness (the kernels then compile
-    without the profile code)."""
+    """Whether a race profile is perfect: neither a spall nor waviness.
+
+    The kernels then compile without the profile code.
+
+    Parameters
+    ----------
+    profile : RaceProfile
+        A profile made by :func:`pack_profile`.
+
+    Returns
+    -------
+    bool
+        True when it has no spall and no waviness term.
+    """
     return profile.spall_place.size == 0 and profile.wave_place.size == 0
 
 
 def pack_rotor(reduced, inverse_mass: np.ndarray, n_bearings: int) -> RotorMatrices:
-    """The :class:`RotorMatrices` of a :class:`~rotorlab.sim.ReducedRotor` whose mass
-    matrix has the inverse ``inverse_mass``, its first 2·``n_bearings`` coordinates at the
-    ball bearings: the products with M⁻¹, formed once."""
+    """The :class:`RotorMatrices` of a reduced rotor: the products with M⁻¹, formed once.
+
+    Parameters
+    ----------
+    reduced : ReducedRotor
+        The :class:`~rotorlab.sim.ReducedRotor`, its first 2·``n_bearings`` coordinates at
+        the ball bearings.
+    inverse_mass : ndarray
+        (n, n) the inverse of its mass matrix M, 1/kg.
+    n_bearings : int
+        Number of ball bearings, ≥ 1.
+
+    Returns
+    -------
+    RotorMatrices
+        M⁻¹f₀, M⁻¹K, M⁻¹C, M⁻¹G and the columns of M⁻¹ at the bearings.
+    """
     return RotorMatrices(
         load_acceleration=inverse_mass @ reduced.gravity,
         stiffness=inverse_mass @ reduced.K,
@@ -143,9 +265,24 @@ def pack_rotor(reduced, inverse_mass: np.ndarray, n_bearings: int) -> RotorMatri
 
 
 def pack_order_forces(reduced, inverse_mass: np.ndarray, unbalances, motor) -> OrderForces:
-    """The :class:`OrderForces` on a reduced rotor (M⁻¹ = ``inverse_mass``) of its
-    ``unbalances`` (:class:`~rotorlab.rotor.Unbalance`: order 1, turning) and the ``motor``
-    (a :class:`~rotorlab.sim.MotorExcitation` at its order along the belt, or None)."""
+    """The :class:`OrderForces` on a reduced rotor of its unbalances and the motor.
+
+    Parameters
+    ----------
+    reduced : ReducedRotor
+        The :class:`~rotorlab.sim.ReducedRotor`.
+    inverse_mass : ndarray
+        (n, n) the inverse of its mass matrix M, 1/kg.
+    unbalances : iterable of Unbalance
+        :class:`~rotorlab.rotor.Unbalance` (order 1, turning), at nodes on the shaft.
+    motor : MotorExcitation or None
+        The :class:`~rotorlab.sim.MotorExcitation` (at its order, along the belt), or None.
+
+    Returns
+    -------
+    OrderForces
+        One row per unbalance, then the motor's.
+    """
     rows = [(u.magnitude, u.phase, 1.0, False, 1.0, 0.0, u.node) for u in unbalances]
     if motor is not None:
         rows.append((motor.mass_radius, motor.phase, motor.order, True, math.cos(motor.angle),

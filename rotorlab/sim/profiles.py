@@ -11,8 +11,26 @@ from .. import _validate as v
 
 @dataclass(frozen=True)
 class SpeedProfile:
-    """Shaft speed ω(t) in rad/s, linear between the breakpoints ``times`` (s, increasing,
-    starting at 0) and ``speeds`` (rad/s, ≥ 0), constant after the last one."""
+    """Piecewise-linear shaft speed ω(t) against time.
+
+    Linear between the breakpoints (``times``, ``speeds``), constant after the last one.
+    :func:`constant` and :func:`runup` make the common ones.
+
+    Parameters
+    ----------
+    times : array_like
+        (n,) breakpoint times, s, finite, strictly increasing, starting at exactly 0; n ≥ 1.
+    speeds : array_like
+        (n,) shaft speed at the breakpoints, rad/s, finite and ≥ 0.
+
+    Raises
+    ------
+    TypeError
+        If ``times`` or ``speeds`` is not an array of real numbers.
+    ValueError
+        If they are not 1-D arrays of equal, non-zero length, hold a non-finite entry,
+        ``times`` does not start at 0 or is not strictly increasing, or a speed is < 0.
+    """
 
     times: np.ndarray
     speeds: np.ndarray
@@ -32,11 +50,35 @@ class SpeedProfile:
         object.__setattr__(self, "speeds", w)
 
     def speed(self, t):
-        """ω at times ``t`` (s), rad/s."""
+        """Shaft speed ω at given times.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times, s (not checked); before 0 the first speed, after the last breakpoint the
+            last.
+
+        Returns
+        -------
+        float or ndarray
+            ω(t), rad/s, the shape of ``t``.
+        """
         return np.interp(t, self.times, self.speeds)
 
     def angle(self, t):
-        """Shaft angle θ(t) = ∫₀ᵗ ω dt (rad), exact for the piecewise-linear profile."""
+        """Shaft angle θ(t) = ∫₀ᵗ ω dt, exact for the piecewise-linear profile.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times, s, meant to be ≥ 0 (not checked: before 0 the first segment is
+            extrapolated).
+
+        Returns
+        -------
+        float or ndarray
+            θ(t), rad, the shape of ``t``; θ(0) = 0.
+        """
         t = np.asarray(t, dtype=float)
         tk, wk = self.times, self.speeds
         slopes = np.append(np.diff(wk) / np.diff(tk), 0.0)  # constant after the last point
@@ -47,22 +89,60 @@ class SpeedProfile:
 
     @property
     def breakpoint_angles(self) -> np.ndarray:
-        """θ at every breakpoint (rad): the trapezoids of the linear speed summed in order."""
+        """(n,) θ at every breakpoint, rad: the trapezoids of the linear speed summed in order."""
         tk, wk = self.times, self.speeds
         return np.concatenate([[0.0], np.cumsum(0.5 * (wk[1:] + wk[:-1]) * np.diff(tk))])
 
     @property
     def max_speed(self) -> float:
+        """The highest speed of the profile, rad/s."""
         return float(self.speeds.max())
 
 
 def constant(speed: float) -> SpeedProfile:
-    """A constant speed (rad/s)."""
+    """A constant shaft speed.
+
+    Parameters
+    ----------
+    speed : float
+        Shaft speed, rad/s, finite and ≥ 0.
+
+    Returns
+    -------
+    SpeedProfile
+        One breakpoint (t = 0, ``speed``): it has no length of its own, so
+        :func:`simulate_rotor` needs a ``duration`` with it.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``speed`` is not a finite real number ≥ 0.
+    """
     return SpeedProfile(np.array([0.0]), np.array([v.non_negative("speed", speed, "rad/s")]))
 
 
 def runup(start: float, stop: float, duration: float) -> SpeedProfile:
-    """A linear run-up (or run-down) from ``start`` to ``stop`` rad/s over ``duration`` s."""
+    """A linear run-up (or run-down) between two speeds.
+
+    Parameters
+    ----------
+    start : float
+        Speed at t = 0, rad/s, finite and ≥ 0.
+    stop : float
+        Speed at t = ``duration`` (and constant after it), rad/s, finite and ≥ 0.
+    duration : float
+        Length of the ramp, s, finite and > 0.
+
+    Returns
+    -------
+    SpeedProfile
+        Two breakpoints, (0, ``start``) and (``duration``, ``stop``).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not a finite real number in its range.
+    """
     v.non_negative("start", start, "rad/s")
     v.non_negative("stop", stop, "rad/s")
     v.positive("duration", duration, "s")

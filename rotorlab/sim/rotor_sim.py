@@ -42,10 +42,27 @@ from .profiles import SpeedProfile, constant
 class ReducedRotor:
     """Craig–Bampton reduction of a rotor without its ball bearings.
 
-    T (n_free, n) maps reduced coordinates to the rotor's free DOFs; the first 2·n_b
-    reduced coordinates are u_x, u_y at the bearing nodes. M, K, C, G are the projected
-    matrices, gravity the projected constant load (the weight and any belt pull).
-    ``cutoff_hz`` the highest fixed-interface mode kept."""
+    Made by :func:`craig_bampton`. The n reduced coordinates q are, in order, u_x, u_y at
+    each of the n_b bearing nodes (physical, m), the fixed-interface modes kept, and the
+    static correction for the constant load (modal, mass-normalised: kg^½·m).
+
+    Attributes
+    ----------
+    rotor : Rotor
+        The rotor reduced (without its ball bearings).
+    bearing_nodes : tuple of int
+        The n_b shaft nodes whose translations stay physical.
+    T : ndarray
+        (n_free, n) maps the reduced coordinates to the rotor's free DOFs; the first 2·n_b
+        reduced coordinates are u_x, u_y at the bearing nodes.
+    M, K, C, G : ndarray
+        (n, n) the projected mass, stiffness, damping and gyroscopic (per rad/s of shaft
+        speed) matrices, Tᵀ X T.
+    gravity : ndarray
+        (n,) the projected constant load (the weight and any belt pull), Tᵀ f₀.
+    cutoff_hz : float
+        The highest fixed-interface mode kept, Hz (0 when none is kept).
+    """
 
     rotor: Rotor
     bearing_nodes: tuple
@@ -58,16 +75,66 @@ class ReducedRotor:
     cutoff_hz: float
 
     def shape(self, node: int, direction: str) -> np.ndarray:
-        """Reduced-coordinate row giving u_x or u_y of shaft ``node``."""
+        """Reduced-coordinate row giving u_x or u_y of one shaft node.
+
+        Parameters
+        ----------
+        node : int
+            Shaft node whose translation is a free DOF of the rotor (not checked otherwise).
+        direction : str
+            "x" for u_x; any other value gives u_y (not checked).
+
+        Returns
+        -------
+        ndarray
+            (n,) the row of :attr:`T`: u = row @ q, m.
+
+        Raises
+        ------
+        ValueError
+            If that translation is not a free DOF (fixed by a joint, or the node is not on
+            the shaft).
+        """
         free = list(self.rotor.assembled.free)
         dof = 4 * node + (0 if direction == "x" else 1)
         return self.T[free.index(dof)]
 
 
 def craig_bampton(rotor: Rotor, bearing_nodes, cutoff_hz: float = 1500.0) -> ReducedRotor:
-    """Reduce ``rotor`` (without the bearings at ``bearing_nodes``) keeping u_x, u_y at those
-    nodes, the fixed-interface modes below ``cutoff_hz`` (Hz) and the static correction for
-    the rotor's weight."""
+    """Craig–Bampton reduction of a rotor, keeping the translations at its bearing nodes.
+
+    Kept: u_x, u_y at ``bearing_nodes`` (the constraint modes: the interior's static shape
+    for each unit boundary displacement), the fixed-interface modes (bearing nodes held) up
+    to ``cutoff_hz`` — at least the four lowest — and the static correction for the
+    constant load (the weight, any belt pull: the interior's deflection under it with the
+    bearing nodes held, M-orthogonal to the kept modes, when it is not negligible). With it
+    the reduced model's static equilibrium is the full model's for any bearing forces.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor without the bearings at ``bearing_nodes`` (its other supports stay in K).
+    bearing_nodes : list or tuple of int
+        Non-empty; each a shaft node in [0, n_nodes − 1] whose translations are free (not
+        fixed by a joint).
+    cutoff_hz : float, optional
+        Highest fixed-interface mode kept, Hz, > 0; default 1500.
+
+    Returns
+    -------
+    ReducedRotor
+        The reduced matrices and the basis T.
+
+    Raises
+    ------
+    TypeError
+        If ``rotor`` is not a :class:`Rotor`, ``bearing_nodes`` not a non-empty list or tuple,
+        or a node not an integer.
+    ValueError
+        If ``cutoff_hz`` is not finite and > 0, a node is off the shaft or its translation
+        fixed by a joint, or with the bearing nodes held the rotor can still move as a rigid
+        body (at least two bearings, or other supports, are needed).
+    """
     v.instance("rotor", rotor, Rotor)
     v.positive("cutoff_hz", cutoff_hz, "Hz")
     if not isinstance(bearing_nodes, list | tuple) or not bearing_nodes:
@@ -134,11 +201,36 @@ PROGRESS_STEPS = 40
 
 @dataclass(frozen=True)
 class MotorExcitation:
-    """The drive motor felt through the belt: a force along the belt (angle ``angle`` rad
-    from +x; π/2 = vertical) at shaft ``node``, at ``order`` times the shaft speed (the belt
-    ratio; the thesis's motor turns 11.0 times faster than the rig, hence the 11× order in
-    its measured spectra), of ``force`` N (0-peak) at the shaft speed ``speed`` rad/s and
-    growing with the square of the speed like the motor rotor's own unbalance."""
+    """The drive motor felt through the belt: an order force along the belt.
+
+    A force along the belt at shaft ``node`` at ``order`` times the shaft speed, of
+    ``force`` (0-peak) at the shaft speed ``speed`` and growing with the square of the speed
+    like the motor rotor's own unbalance: the x component of an unbalance of
+    :attr:`mass_radius` turning at ``order`` × the shaft angle, applied along ``angle``.
+
+    Parameters
+    ----------
+    node : int
+        Shaft node, ≥ 0 (:func:`simulate_rotor` checks that it lies on the shaft).
+    force : float
+        Amplitude at the shaft speed ``speed``, N, 0-peak, finite and > 0.
+    speed : float
+        The shaft speed at which the amplitude is ``force``, rad/s, finite and > 0.
+    order : float, optional
+        Order of the force, × the shaft speed, finite and > 0; default 11.0 (the belt ratio:
+        the thesis's motor turns 11.0 times faster than the rig, hence the 11× order in its
+        measured spectra).
+    angle : float, optional
+        Direction of the belt, rad from +x towards +y, any finite value; default π/2
+        (vertical).
+    phase : float, optional
+        Phase of the rotating force at t = 0, rad, any finite value; default 0.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a field has the wrong type or lies outside its range.
+    """
 
     node: int
     force: float
@@ -157,20 +249,44 @@ class MotorExcitation:
 
     @property
     def mass_radius(self) -> float:
-        """The equivalent unbalance me (kg·m) at ``order``: force / (order·speed)²."""
+        """The equivalent unbalance me at ``order``, kg·m: force / (order·speed)²."""
         return self.force / (self.order * self.speed) ** 2
 
 
 @dataclass(frozen=True)
 class RotorSimulation:
-    """Result of :func:`simulate_rotor` (time last).
+    """Time record of a rotor simulated on its nonlinear ball bearings.
 
-    time (n_t,) s; shaft_angle (n_t,) rad; speed (n_t,) rad/s; states (n_s, n_t): the
-    reduced coordinates q (n, m or kg^½·m for the modal ones), their rates q̇, the
-    housings' (x_h, y_h, ẋ_h, ẏ_h) per ball bearing (m, m/s; zero without a housing) and
-    the shaft angle (rad), n_s = 2n + 4 n_b + 1; bearing_forces
-    (n_b, 2, n_t) N (on the shaft); housing_acceleration (n_b, 2, n_t) m/s² (x horizontal,
-    y vertical; zeros without housings); displacement(node) → (2, n_t) m; fs; elapsed."""
+    Made by :func:`simulate_rotor`. Arrays have time as the last axis; n_b is the number of
+    ball bearings, n the number of reduced coordinates. :meth:`displacement` gives the
+    motion of any shaft node.
+
+    Attributes
+    ----------
+    reduced : ReducedRotor
+        The Craig–Bampton model simulated (its linear part).
+    time : ndarray
+        (n_t,) sample times, s, from 0.
+    shaft_angle : ndarray
+        (n_t,) shaft angle, rad.
+    speed : ndarray
+        (n_t,) shaft speed of the profile, rad/s.
+    states : ndarray
+        (n_s, n_t), n_s = 2n + 4 n_b + 1: the reduced coordinates q (n of them, m, or
+        kg^½·m for the modal ones), their rates q̇, the housings' (x_h, y_h, ẋ_h, ẏ_h) per
+        ball bearing (m, m/s; zero without a housing) and the shaft angle (rad).
+    bearing_forces : ndarray
+        (n_b, 2, n_t) the ball bearings' forces on the shaft in x, y, N.
+    housing_acceleration : ndarray
+        (n_b, 2, n_t) each housing's acceleration, m/s² (x horizontal, y vertical; zeros
+        without housings).
+    fs : float
+        Sampling rate, Hz.
+    elapsed : float
+        Wall time of the integration, s.
+    substeps : int
+        RK4 substeps per sample.
+    """
 
     reduced: ReducedRotor
     time: np.ndarray
@@ -184,7 +300,23 @@ class RotorSimulation:
     substeps: int
 
     def displacement(self, node: int) -> np.ndarray:
-        """(u_x, u_y) of shaft ``node`` over time, m."""
+        """Translations of one shaft node over time.
+
+        Parameters
+        ----------
+        node : int
+            Shaft node whose translation is a free DOF of the rotor.
+
+        Returns
+        -------
+        ndarray
+            (2, n_t) (u_x, u_y), m.
+
+        Raises
+        ------
+        ValueError
+            If that translation is not a free DOF (see :meth:`ReducedRotor.shape`).
+        """
         n = self.reduced.K.shape[0]
         q = self.states[:n]
         return np.stack([self.reduced.shape(node, "x") @ q, self.reduced.shape(node, "y") @ q])
@@ -205,20 +337,74 @@ def simulate_rotor(
     motor: MotorExcitation | None = None,
     progress=None,
 ) -> RotorSimulation:
-    """Simulate ``rotor`` on its :class:`BallBearingSupport` bearings (nonlinear Hertz
-    contacts with clearance), driven through the speed ``profile`` (a SpeedProfile or a
-    constant speed in rad/s) for ``duration`` s (default: the profile's length), sampled at
-    ``fs`` Hz.
+    """Run-up (or constant-speed) simulation of a rotor on nonlinear ball bearings.
 
-    unbalance : (node, mass × radius kg·m, phase) tuples; defects : {node: [Spall, ...]};
-    each ball bearing's :class:`~rotorlab.rotor.Housing` (its ``housing``) is simulated
-    with it, its mass on its springs; max_order : the highest order you
-    will analyse, checked against fs/2 at the top speed; motor : a
-    :class:`MotorExcitation` (the belt-driven motor's order force), or None. Other supports
-    of the rotor (belt, linear bearings, joints) stay linear, and so does each ball bearing's
-    tilt bushing. The rotor starts at its static equilibrium. progress : a callable that
-    receives the fraction done (0 … 1] about :data:`PROGRESS_STEPS` times during the run
-    (for a progress bar), or None."""
+    The rotor's :class:`BallBearingSupport` bearings are simulated as Hertz contacts with
+    clearance; each one's :class:`~rotorlab.rotor.Housing` (its ``housing``) is simulated
+    with it, its mass on its springs. Other supports of the rotor (belt, linear bearings,
+    joints) stay linear, and so does each ball bearing's tilt bushing. The rest of the rotor
+    is reduced by :func:`craig_bampton`. The rotor starts at its static equilibrium (under
+    gravity, the bearings nonlinear).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor; at least one of its supports a :class:`BallBearingSupport`.
+    profile : SpeedProfile or float
+        The shaft speed: a :class:`SpeedProfile`, or a constant speed, rad/s, finite and ≥ 0.
+    duration : float or None, optional
+        Record length, s, > 0; None (default) takes the profile's length (its last
+        breakpoint), and is refused with a constant speed.
+    fs : float, optional
+        Sampling rate, Hz, > 0; default 5000. duration × fs must give at least 2 samples and
+        at most 2e9, and the record at most 2 GiB.
+    unbalance : list or tuple, optional
+        (node, mass × radius kg·m, phase rad) tuples or :class:`~rotorlab.rotor.Unbalance`
+        (default none); each node in [0, n_nodes − 1], each mass × radius 0 or in
+        [1e-21, 1e9] and at most 0.05 × the rotor's mass (50 mm of mass-centre offset of
+        the whole rotor).
+    defects : dict or None, optional
+        {node: [Spall, ...]}, keyed by the node of a :class:`BallBearingSupport`, each list
+        as :func:`simulate_bearing`'s ``defects``; None (default): none.
+    contact_damping : float, optional
+        Damping per loaded contact, N·s/m, 0 or in [1e-15, 1e15]; default 200.
+    cutoff_hz : float, optional
+        Highest fixed-interface mode of the reduction, Hz, > 0; default 1500.
+    substeps : int or None, optional
+        RK4 substeps per sample, in [1, 100000]; None (default) chooses them so that
+        h × ω ≤ 0.3 for the stiffest reduced mode with the bearings linearised and for the
+        contact damping rate.
+    max_order : float or None, optional
+        The highest order you will analyse, > 0: at the top speed it must stay below fs/2.
+        None (default): not checked.
+    motor : MotorExcitation or None, optional
+        The belt-driven motor's order force (its node on the shaft, its order below fs/2 at
+        the top speed), or None (default).
+    progress : callable or None, optional
+        Called with the fraction done, in (0, 1], about :data:`PROGRESS_STEPS` (40) times
+        during the run (for a progress bar); None (default): not called.
+
+    Returns
+    -------
+    RotorSimulation
+        The record: reduced states, bearing forces and housing accelerations.
+
+    Raises
+    ------
+    TypeError
+        If ``rotor`` is not a :class:`Rotor`, ``unbalance`` not a list or tuple (or an entry
+        not an unbalance), ``defects`` not a dict of lists of :class:`Spall`, ``motor`` not
+        a :class:`MotorExcitation`, ``progress`` not callable, or an argument has the wrong
+        type.
+    ValueError
+        If an argument lies outside its range; ``duration`` is None with a constant speed;
+        ``max_order`` or the motor's order reaches fs/2 at the top speed; the rotor has no
+        :class:`BallBearingSupport`; an unbalance is too large or off the shaft; the motor's
+        node is off the shaft; ``defects`` names a node without a ball bearing; the record
+        has fewer than 2 samples or exceeds the limits of samples, steps or memory; the
+        reduction fails (:func:`craig_bampton`); or the integration diverges (a non-finite
+        state: raise ``substeps``).
+    """
     v.instance("rotor", rotor, Rotor)
     prof = profile if isinstance(profile, SpeedProfile) else constant(
         v.non_negative("profile", profile, "rad/s"))
@@ -321,11 +507,10 @@ def simulate_rotor(
     # the balls' profile offsets at the middle and the end of a step (scratch), or None for
     # perfect races: the kernel then compiles without the profile code
     most_balls = max(s.bearing.n_balls for s in ball)
-    offsets = ((None, None) if profiles is None
-               else (np.zeros((len(ball), most_balls)), np.zeros((len(ball), most_balls))))
+    offsets = None if profiles is None else np.zeros((2, len(ball), most_balls))
     for a, b in zip(edges[:-1], edges[1:], strict=True):
         kern.integrate_rotor(state, theta0, t_out, int(a), int(b), n_sub, matrices, bearings,
-                             profiles, order_forces, motion, *offsets, states, forces, hacc)
+                             profiles, order_forces, motion, offsets, states, forces, hacc)
         state = np.ascontiguousarray(states[:, b])
         if progress is not None:
             progress(b / (t_out.size - 1) if t_out.size > 1 else 1.0)

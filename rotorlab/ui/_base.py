@@ -31,16 +31,51 @@ FIRST_RUN_MODES = ("now", "background")
 
 
 def preparing_placeholder(text: str) -> widgets.HTML:
-    """What stands where figures will be while the first (heavy) run is computed."""
+    """What stands where figures will be while the first (heavy) run is computed.
+
+    Parameters
+    ----------
+    text : str
+        The note shown, plain text (HTML-escaped).
+
+    Returns
+    -------
+    ipywidgets.HTML
+        An hourglass and the note, in the "rotorlab-preparing" style.
+    """
     return widgets.HTML(f'<div class="rotorlab-preparing" style="{_PREPARING_STYLE}">⏳ '
                         f"{html.escape(text)}</div>")
 
 
 class RunControls:
-    """The Run button, the progress bar (``maximum`` steps) and the busy note of an app whose
-    runs take seconds. :meth:`start` disables the button ("Running…"), :meth:`stage` moves
-    the bar and says what is being done, :meth:`finish` gives the button back and colours
-    the bar by the outcome. With ``hide_idle_bar`` the bar shows only during a run."""
+    """The Run button, the progress bar and the busy note of an app whose runs take seconds.
+
+    :meth:`start` disables the button ("Running…"), :meth:`stage` moves the bar and says
+    what is being done, :meth:`finish` gives the button back and colours the bar by the
+    outcome. :meth:`row` lays them out. Nothing is checked: the apps pass constants.
+
+    Parameters
+    ----------
+    tooltip : str
+        The Run button's tooltip.
+    maximum : int, optional
+        Steps of the progress bar (its ``max``); default 100.
+    hide_idle_bar : bool, optional
+        Show the bar only during a run (default False: always).
+    busy_prefix : str, optional
+        Text put before every busy note (default "").
+
+    Attributes
+    ----------
+    button : ipywidgets.Button
+        The Run button; the app connects its click.
+    progress : ipywidgets.IntProgress
+        The progress bar, from 0 to ``maximum``.
+    busy : ipywidgets.HTML
+        The note saying what is being computed (empty when idle).
+    running : bool
+        True between :meth:`start` and :meth:`finish`.
+    """
 
     def __init__(self, tooltip: str, *, maximum: int = 100, hide_idle_bar: bool = False,
                  busy_prefix: str = ""):
@@ -56,15 +91,44 @@ class RunControls:
         self._busy_prefix = busy_prefix
 
     def row(self, *extra) -> widgets.HBox:
-        """The button, any ``extra`` widgets beside it, the bar and the note in one row."""
+        """The button, any extra widgets beside it, the bar and the note in one row.
+
+        Parameters
+        ----------
+        *extra : ipywidgets.Widget
+            Widgets placed right of the button (e.g. a "run on release" checkbox).
+
+        Returns
+        -------
+        ipywidgets.HBox
+            The row.
+        """
         return widgets.HBox([self.button, *extra, self.progress, self.busy])
 
     def stage(self, value: int, text: str) -> None:
+        """Move the bar and say what is being done.
+
+        Parameters
+        ----------
+        value : int
+            New position of the bar, in [0, ``maximum``] (ipywidgets clips it).
+        text : str
+            What is being computed, plain text (HTML-escaped), after ``busy_prefix``.
+        """
         self.progress.value = value
         self.busy.value = (f'<div class="rotorlab-busy" style="{_BUSY_STYLE}">⏳ '
                            f"{html.escape(self._busy_prefix + text)}</div>")
 
     def start(self, text: str, value: int = 0) -> None:
+        """Begin a run: disable the button ("Running…"), show the bar, set the first stage.
+
+        Parameters
+        ----------
+        text : str
+            What is being computed first (see :meth:`stage`).
+        value : int, optional
+            Starting position of the bar; default 0.
+        """
         self.running = True
         self.button.disabled = True
         self.button.description = "Running…"
@@ -74,8 +138,16 @@ class RunControls:
         self.stage(value, text)
 
     def finish(self, outcome: str | None = None) -> None:
-        """End a run: ``outcome`` "success" fills the bar, "danger" marks it failed, None
-        leaves it (an idle bar that hides is reset and hidden in any case)."""
+        """End a run: give the button back, clear the note and colour the bar.
+
+        An idle bar that hides (``hide_idle_bar``) is reset and hidden in any case.
+
+        Parameters
+        ----------
+        outcome : {"success", "danger"} or None, optional
+            "success" fills the bar, "danger" marks it failed (another of ipywidgets' bar
+            styles, "info", "warning" or "", is set as it is); None (default) leaves it.
+        """
         self.running = False
         self.busy.value = ""
         self.button.disabled = False
@@ -91,8 +163,24 @@ class RunControls:
 
 
 class App:
-    """Base class. Subclasses build ``self.widget`` (what notebooks and Voilà display) and
-    call :meth:`_guarded` around every recomputation."""
+    """Base class of the rotorlab apps.
+
+    Subclasses build ``self.widget`` (what notebooks and Voilà display) and call
+    :meth:`_guarded` around every recomputation: a bad input (ValueError, TypeError) or any
+    other failure is shown in :attr:`status`, and the figures keep the last valid state.
+
+    Attributes
+    ----------
+    title : str
+        The app's heading (a class attribute).
+    widget : ipywidgets.Widget
+        What a notebook or Voilà displays (built by the subclass).
+    status : ipywidgets.HTML
+        The status line: an error ("Not possible: …") or an information note.
+    last_error : str or None
+        "ExceptionType: message" of the last failure shown, None once a valid state is
+        shown again.
+    """
 
     title = "rotorlab app"
 
@@ -103,9 +191,12 @@ class App:
 
     @contextlib.contextmanager
     def quiet(self):
-        """Set several controls at once (a preset, a catalogue entry) without each change
-        recomputing: observers check :attr:`is_quiet` and return; the caller redraws once
-        afterwards. Nests."""
+        """Context manager: set several controls at once without each change recomputing.
+
+        For a preset or a catalogue entry: inside it observers check :attr:`is_quiet` and
+        return; the caller redraws once afterwards. Nests (the state before is restored on
+        exit, also on an error).
+        """
         was, self._quiet = self._quiet, True
         try:
             yield
@@ -114,7 +205,8 @@ class App:
 
     @property
     def running(self) -> bool:
-        """A run of an app with :class:`RunControls` (``self.run_controls``) is going on."""
+        """True while a run of an app with :class:`RunControls` (``self.run_controls``) is
+        going on; always False for an app without them."""
         controls = getattr(self, "run_controls", None)
         return controls is not None and controls.running
 
@@ -162,7 +254,19 @@ class App:
         return thread
 
     def wait(self, timeout: float | None = None) -> bool:
-        """Wait for a background run to finish (tests, scripts); True when none is left."""
+        """Wait for a background run to finish (tests, scripts).
+
+        Parameters
+        ----------
+        timeout : float or None, optional
+            Longest wait, s (as :meth:`threading.Thread.join`); None (default): as long as
+            it takes.
+
+        Returns
+        -------
+        bool
+            True when no background run is left (none was started, or it has finished).
+        """
         thread = getattr(self, "_background", None)
         if thread is not None:
             thread.join(timeout)

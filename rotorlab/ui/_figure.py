@@ -44,8 +44,19 @@ export default figureWidget.default;
 
 
 def loader_module(bundle_path: str) -> str:
-    """The ES module each figure sends: import the bundle at ``bundle_path`` (relative to
-    the Voilà base URL) and re-export its widget definition."""
+    """The ES module each figure sends: import the bundle and re-export its widget definition.
+
+    Parameters
+    ----------
+    bundle_path : str
+        URL of the bundle relative to the Voilà base URL (``<body data-base-url>``,
+        ``/voila/`` if unset), e.g. the value of :data:`FIGURE_BUNDLE_ENV`.
+
+    Returns
+    -------
+    str
+        The module's JavaScript source.
+    """
     return _LOADER % json.dumps(bundle_path)
 
 
@@ -57,7 +68,21 @@ if _BUNDLE_PATH:
     skip_iri_grammar()
 
     class FigureWidget(go.FigureWidget):
-        """plotly's FigureWidget with rotorlab's light front end (see the module doc)."""
+        """plotly's FigureWidget with rotorlab's light front end (see the module doc).
+
+        Defined only in a kernel where :data:`FIGURE_BUNDLE_ENV` is set; elsewhere
+        ``FigureWidget`` is plotly's own.
+
+        Parameters
+        ----------
+        data, layout, frames : optional
+            The figure (a ``go.Figure``, or its dict, as the first argument) or its traces,
+            layout and frames, as for :class:`plotly.graph_objects.FigureWidget`.
+        skip_invalid : bool, optional
+            Ignore invalid properties instead of raising (default False), as plotly.
+        **kwargs
+            Further properties of the figure, as plotly.
+        """
 
         _esm = loader_module(_BUNDLE_PATH)
         # the front end keeps one state per figure for its views (anywidget gives each view
@@ -77,6 +102,19 @@ if _BUNDLE_PATH:
             reached nobody, and a page asking for the state would draw the figure as it was
             built: an app that draws its figures and then redraws them for its controls'
             values showed stale figures. The state a page asks for is the current one.
+
+            Parameters
+            ----------
+            key : str, list of str or None, optional
+                The traits to return (None, default: all), as ipywidgets' ``get_state``.
+            drop_defaults : bool, optional
+                Leave out traits at their default value (default False).
+
+            Returns
+            -------
+            dict
+                The state, with ``_widget_data`` and ``_widget_layout`` those of the figure
+                now (plotly's own while it is still building the figure).
             """
             state = super().get_state(key, drop_defaults)
             if getattr(self, "_layout_obj", None) is None:  # still being built by plotly

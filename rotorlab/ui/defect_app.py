@@ -78,17 +78,99 @@ OVERSAMPLE = 2
 
 
 class DefectSpectraApp(App):
-    """Put a spall on the outer race, the inner race or a ball of a 6206 (or none), choose
+    """Bearing defects: spectra and envelope analysis of a simulated 6206.
+
+    Put a spall on the outer race, the inner race or a ball of a 6206 (or none), choose
     speed, load, clearance, the record and the envelope band, and see the vibration of the
     journal, its spectrum and its envelope spectrum with BPFO/BPFI/2×BSF/FTF marked and the
-    lines found listed; optionally beside a healthy bearing at the same operating point."""
+    lines found listed; optionally beside a healthy bearing at the same operating point.
+    A run is a nonlinear time simulation (:func:`rotorlab.sim.simulate_bearing` at
+    :data:`OVERSAMPLE` × the sampling rate, anti-alias filtered down to it) and the
+    analysis of :func:`rotorlab.signal.defect_analysis.defect_spectra`. The sliders report on
+    release, and each release starts one run (unless "run on release" is unticked: then the
+    Run button does); the healthy twin is reused while its settings do not change.
+
+    Parameters
+    ----------
+    first_run : {"now", "background"}, optional
+        "now" (default) simulates the defaults before the app is returned (notebooks,
+        tests); "background" returns at once with the controls and a "preparing the
+        simulation" note, and simulates in a background thread (the Voilà app).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``first_run`` is not one of the two.
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The app: title, controls beside the report, the run row, status line, figures.
+    preset : ipywidgets.Button
+        Loads :data:`THESIS_PRESET` and runs (:meth:`load_thesis_preset`).
+    defect : ipywidgets.ToggleButtons
+        Where the spall is: "outer", "inner", "ball", or "none" (healthy).
+    width : ipywidgets.FloatSlider
+        Spall width along the rolling direction, mm, 0.1 to 20.
+    depth : ipywidgets.FloatSlider
+        Spall depth, µm, 0 to 100.
+    angle : ipywidgets.FloatSlider
+        Defect position, ° from +x counter-clockwise, 0 to 360: the load points down, so
+        270° is the middle of the load zone; for the inner race and the ball it is the
+        position at t = 0.
+    speed : ipywidgets.FloatSlider
+        Shaft speed, rpm, 100 to 6000.
+    load : ipywidgets.FloatLogSlider
+        Radial load (downwards), N, 10 to 10 000.
+    clearance : ipywidgets.FloatSlider
+        Diametral clearance, µm, 0 to 100.
+    slip : ipywidgets.FloatSlider
+        Cage slip, %, 0 to 5 (real cages lag their rolling speed by 1–2 %); the simulation
+        and the fault lines follow it.
+    duration : ipywidgets.FloatSlider
+        Record length, s, 0.25 to 4.
+    fs : ipywidgets.Dropdown
+        Sampling rate of the record: 10, 20, 40 or 50 kHz.
+    noise : ipywidgets.FloatSlider
+        Sensor noise added to the record, m/s² rms, 0 to 20.
+    band_mode : ipywidgets.ToggleButtons
+        Envelope band: "auto" (chosen by spectral kurtosis) or "manual".
+    band : ipywidgets.FloatRangeSlider
+        The manual band, kHz, from 0.05 to 0.49 × the sampling rate.
+    compare : ipywidgets.Checkbox
+        Also simulate and analyse a healthy bearing at the same operating point.
+    auto_run : ipywidgets.Checkbox
+        "run on release": every input change starts a run.
+    requested_band : tuple of float
+        The manual band the user set, kHz. A lower sampling rate cannot analyse above
+        0.49·fs, so the slider then shows (and a run uses) the part below that, with a
+        note; the band set is kept and comes back when the rate allows it. A band entirely
+        above the limit is refused with a message.
+    run_controls : RunControls
+        The Run button, progress bar and busy note; also as ``run_button``, ``progress``
+        and ``busy``.
+    result : DefectSpectra or None
+        The analysis of the last run, None before the first run has finished.
+    runs : int
+        Runs made after the first.
+    timings : dict of str to float
+        Time of each stage of the last run, s ("simulation", "healthy", "analysis",
+        "figures", "total").
+    time_figure, spectrum_figure, envelope_figure : FigureWidget or None
+        Time signal, amplitude spectrum and envelope spectrum; None before the first run.
+    figures : ipywidgets.VBox
+        Holds the figures (a "preparing" note before the first run).
+    report : ipywidgets.HTML
+        The kinematic frequencies and the lines found.
+    status : ipywidgets.HTML
+        The status line; ``last_error`` holds the failure shown, or None (:class:`App`).
+    """
 
     title = "Bearing defects: spectra and envelope analysis"
 
     def __init__(self, *, first_run: str = "now"):
-        """``first_run="now"`` simulates the defaults before the app is returned (notebooks,
-        tests); ``"background"`` returns at once with the controls and a "preparing the
-        simulation" note, and simulates in a background thread (the Voilà app)."""
+        """Build the app and make its first run, now or in the background (``first_run``:
+        see the class docstring)."""
         super().__init__()
         v.choice("first_run", first_run, FIRST_RUN_MODES)
         #: the manual band the user set (kHz). A lower sampling rate cannot analyse above
@@ -298,8 +380,17 @@ class DefectSpectraApp(App):
         return result
 
     def run(self):
-        """Simulate, analyse and redraw with the current settings; on bad input show why and
-        keep the last plots. Returns the result, or None if the input was not possible."""
+        """Simulate, analyse and redraw with the current settings.
+
+        On bad input the status line says why and the plots keep the last valid state. A
+        call during a run does nothing; before the first run has drawn, this is the first
+        run.
+
+        Returns
+        -------
+        DefectSpectra or None
+            The analysis, or None if the input was not possible (or a run was going on).
+        """
         if self.running:  # a click that arrived during a run
             return None
         if self.time_figure is None:  # no figures yet: this is the first run
@@ -358,7 +449,13 @@ class DefectSpectraApp(App):
         self.load_thesis_preset()
 
     def load_thesis_preset(self):
-        """Set the controls to :data:`THESIS_PRESET` and run once."""
+        """Set the controls to :data:`THESIS_PRESET` and run once.
+
+        Returns
+        -------
+        DefectSpectra or None
+            What :meth:`run` returns.
+        """
         p = THESIS_PRESET
         with self.quiet():
             self.fs.value = p["fs"]

@@ -13,7 +13,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from .._blas import single_threaded_blas
-from ..examples import overhung_disc, overhung_rotor_any_overhang
+from ..examples import overhung_disc, overhung_rotor
 from ..linear import campbell, modal
 from ..plotting.rotor import campbell_figure, mode_shape_2d_figure, mode_shape_figure
 from ..rotor import Disc, Joint, Rotor, ShaftSection
@@ -66,11 +66,77 @@ def _fmt_hz(value: float) -> str:
 
 
 class GyroscopicApp(App):
-    """An overhung disc on a Ø30 mm shaft between two bearings: set the overhang, the disc
+    """Gyroscopic effects: forward and backward whirl of an overhung rotor.
+
+    An overhung disc on a Ø30 mm shaft between two bearings: set the overhang, the disc
     (thin disc to long drum: Iₚ/I_d), the bearing stiffness and the speed range; see the
     Campbell diagram with forward and backward whirl coloured, the chosen excitation orders
     and the critical speeds, the whirl of a chosen mode at a chosen speed, and the closed
-    form of a disc on a massless cantilever beside the finite-element model."""
+    form of a disc on a massless cantilever beside the finite-element model. A rotor change
+    redraws the mode shapes first (one modal solution), then the Campbell diagram (80
+    speeds). The arguments are the sliders' initial values (clipped into their ranges).
+
+    Parameters
+    ----------
+    overhang_mm : float, optional
+        Initial overhang L, mm; default 150.
+    disc_diameter_mm : float, optional
+        Initial disc diameter D, mm; default 250.
+    disc_width_mm : float, optional
+        Initial disc width w, mm; default 20.
+    bearing_stiffness : float, optional
+        Initial stiffness k of each (isotropic) bearing, N/m; default 1e8.
+    max_rpm : float, optional
+        Initial top speed of the Campbell diagram, rpm; default 25 000.
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The app: title, controls beside the disc and critical-speed notes, status line,
+        Campbell diagram, comparison table, mode shapes.
+    overhang : ipywidgets.FloatSlider
+        Overhang L of the disc beyond the outboard bearing, mm, 25 to 400.
+    disc_diameter : ipywidgets.FloatSlider
+        Disc diameter D, mm, 40 to 500.
+    disc_width : ipywidgets.FloatSlider
+        Disc width w, mm, 2 to 400.
+    stiffness : ipywidgets.FloatLogSlider
+        Stiffness k of each bearing, N/m, 1e5 to 1e10.
+    max_rpm : ipywidgets.FloatSlider
+        Top speed of the Campbell diagram, rpm, 1000 to 60 000.
+    orders : ipywidgets.Text
+        Excitation orders (× speed), e.g. "1, 2", each a number > 0.
+    mode_rpm : ipywidgets.FloatSlider
+        Speed of the mode shape, rpm, 0 to ``max_rpm``.
+    mode : ipywidgets.IntSlider
+        The mode shown, 1 (the lowest) to 6.
+    rotor : Rotor
+        The rotor of the controls.
+    orders_used : tuple of float
+        The orders parsed from ``orders``.
+    result : CampbellResult
+        The Campbell diagram (80 speeds, 6 modes) with its critical speeds.
+    campbell_seconds : float
+        Time its computation took, s.
+    modal_result : ModalResult
+        The modes at ``mode_rpm``.
+    comparison : dict
+        The lowest (forward, backward) whirl frequencies at ``mode_rpm``, Hz, of the
+        "closed" form, the "cantilever" FE of its idealisation, the rotor on "rigid"
+        bearings and the "fe" model.
+    campbell_figure : FigureWidget
+        The Campbell diagram with the orders, the closed form and the selected mode.
+    mode_figure, mode_2d_figure : FigureWidget
+        The selected mode's shape in 3-D and in two planes.
+    disc_info : ipywidgets.HTML
+        The disc's mass, inertias and Iₚ/I_d, and what that ratio means.
+    criticals_table : ipywidgets.HTML
+        The critical speeds (crossings of the branches with the orders).
+    comparison_table : ipywidgets.HTML
+        ``comparison`` as a table, FE against the closed form.
+    status : ipywidgets.HTML
+        The status line; ``last_error`` holds the failure shown, or None (:class:`App`).
+    """
 
     title = "Gyroscopic effects: forward and backward whirl of an overhung rotor"
 
@@ -145,8 +211,8 @@ class GyroscopicApp(App):
         """(rotor, orders, cache) for the controls, validated; nothing is stored."""
         orders = parse_orders(self.orders.value)
         overhang, diameter, width = self._geometry()
-        rotor = overhung_rotor_any_overhang(overhang, diameter, width,
-                                            float(self.stiffness.value))
+        rotor = overhung_rotor(None, float(self.stiffness.value), 0.0, diameter, width,
+                               overhang)
         key = (overhang, diameter, width)
         cache = self._cache
         if cache.get("key") != key:  # what does not depend on the bearings
@@ -155,8 +221,9 @@ class GyroscopicApp(App):
                          closed_form=overhung_disc(overhang, shaft.outer_diameter, diameter,
                                                    width),
                          cantilever=cantilever_fe(overhang, rotor.discs[0], shaft),
-                         rigid=overhung_rotor_any_overhang(overhang, diameter, width,
-                                                           rigid_bearings=True))
+                         rigid=overhung_rotor(None, disc_diameter=diameter,
+                                              disc_width=width, overhang=overhang,
+                                              rigid_bearings=True))
         return rotor, orders, cache
 
     def _set_rotor(self, rotor, orders, cache):

@@ -28,9 +28,62 @@ _CUSTOM = "custom (edited)"
 
 
 class HertzContactApp(App):
-    """Pick a catalogue bearing or edit one and a ball load; see both contact ellipses to
+    """Hertz contact of one ball between the inner and the outer race of a bearing.
+
+    Pick a catalogue bearing or edit one and a ball load; see both contact ellipses to
     scale, the pressure, K for the inner and outer contact and for the ball in series, the
-    load–deflection curve, and the exact solution beside the Brewe–Hamrock fits."""
+    load–deflection curve, and the exact solution beside the Brewe–Hamrock fits. Moving a
+    geometry or material control turns the choice into "custom (edited)"; clearance does not
+    enter Hertz contact, so the edited bearing is built with zero clearance. An impossible
+    geometry is explained in the status line and the plots keep the last valid bearing.
+
+    Parameters
+    ----------
+    name : str, optional
+        Catalogue bearing to start from (:func:`rotorlab.bearing.catalogue`); default "6206".
+    load : float, optional
+        Initial ball load W, N; default 500 (the slider spans 1 N to 100 kN and clips it).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``name`` is not a catalogue bearing (:func:`rotorlab.bearing.bearing`).
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The app: title, controls beside the table, status line, figure.
+    choice : ipywidgets.Dropdown
+        The catalogue bearing, or "custom (edited)"; choosing one loads its geometry.
+    n_balls : ipywidgets.IntSlider
+        Number of balls Z, 3 to 40.
+    ball_diameter : ipywidgets.FloatSlider
+        Ball diameter D, mm, 1 to 50.
+    pitch_diameter : ipywidgets.FloatSlider
+        Pitch diameter dₘ, mm, 5 to 300.
+    inner_conformity, outer_conformity : ipywidgets.FloatSlider
+        Groove conformity fᵢ = rᵢ/D and fₒ = rₒ/D, 0.501 to 0.600.
+    contact_angle : ipywidgets.FloatSlider
+        Contact angle α, °, 0 to 45.
+    youngs : ipywidgets.FloatSlider
+        Young's modulus E of the balls and rings, GPa, 50 to 450.
+    poisson : ipywidgets.FloatSlider
+        Poisson ratio ν, 0 to 0.49.
+    load : ipywidgets.FloatLogSlider
+        Ball load W, N, 1 to 1e5 (logarithmic).
+    method : ipywidgets.ToggleButtons
+        What the plots use: the "exact" solution or the "brewe-hamrock" fits.
+    bearing : BallBearing
+        The bearing shown.
+    figure : FigureWidget
+        Contact ellipses, pressure and load–deflection curve
+        (:func:`rotorlab.plotting.hertz_figure`).
+    table : ipywidgets.HTML
+        Per contact: Rᵧ/Rₓ, k, ℱ, ℰ and K exact against Brewe–Hamrock, a × b, p₀ and δ at W;
+        and K of the ball in series.
+    status : ipywidgets.HTML
+        The status line; ``last_error`` holds the failure shown, or None (:class:`App`).
+    """
 
     title = "Hertz contact in a ball bearing"
 

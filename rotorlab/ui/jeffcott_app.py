@@ -37,10 +37,63 @@ _FRAMES = 72  # animation frames per revolution of the shaft (5° each)
 
 
 class JeffcottApp(App):
-    """Place a disc (a point mass with an eccentricity e) on a light steel shaft between two
-    bearings, set the damping and the bearing stiffness in x and y (or rigid bearings), and
-    see the amplitude, phase and transmitted force against speed with the critical speeds,
-    and the orbit at one speed, animated, with its whirl direction."""
+    """The Jeffcott rotor: unbalance response, critical speeds and orbits.
+
+    Place a disc (a point mass with an eccentricity e) on a light steel shaft (E = 200 GPa,
+    massless) between two bearings, set the damping and the bearing stiffness in x and y
+    (or rigid bearings), and see the amplitude, phase and transmitted force against speed
+    with the critical speeds, and the orbit at one speed, animated, with its whirl
+    direction. The app takes no arguments: it starts from a 10 kg disc at mid-span.
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The app: title, controls beside the orbit, status line, table, response figure.
+    position : ipywidgets.FloatSlider
+        Disc position a/L, fraction of the span, 0 to 1.
+    span : ipywidgets.FloatSlider
+        Bearing span L, mm, 100 to 2000.
+    diameter : ipywidgets.FloatSlider
+        Shaft diameter d, mm, 5 to 100.
+    mass : ipywidgets.FloatSlider
+        Disc mass m, kg, 0 to 100 (0 is refused by the model, in the status line).
+    eccentricity : ipywidgets.FloatLogSlider
+        Eccentricity e of the disc's mass centre, µm, 1 to 1000.
+    damping_ratio : ipywidgets.FloatSlider
+        Damping ratio ζ of the rotor on rigid bearings, 0 to 0.3.
+    rigid : ipywidgets.Checkbox
+        Rigid bearings (k = ∞); disables ``kx`` and ``ky``.
+    kx, ky : ipywidgets.FloatLogSlider
+        Stiffness of each bearing in x and y, N/m, 1e5 to 1e10.
+    speed_range : ipywidgets.FloatRangeSlider
+        Speed range of the response, rpm, 0 to 30000 (the upper end above the lower).
+    log : ipywidgets.Checkbox
+        Log scale for the amplitude and the force.
+    unit : ipywidgets.ToggleButtons
+        Amplitude in "µm" or in multiples of e ("e").
+    orbit_rpm : ipywidgets.FloatSlider
+        Speed of the orbit, rpm, 0 to 30000.
+    play : ipywidgets.Play
+        The orbit's animation frame, 72 per revolution (5° each).
+    rotor : JeffcottRotor
+        The rotor of the controls.
+    speeds : ndarray
+        The response's speeds, rad/s: an even grid over the range, refined around each
+        critical speed so that a lightly damped peak is drawn at its true height.
+    response : FigureWidget
+        Amplitude, phase and transmitted force against speed
+        (:func:`rotorlab.plotting.jeffcott_response_figure`).
+    orbit : FigureWidget
+        The orbit at ``orbit_rpm`` with the disc's position
+        (:func:`rotorlab.plotting.orbit_figure`).
+    table : ipywidgets.HTML
+        Stiffnesses, critical speeds, damping ratios, and amplitude, phase lag, force and
+        whirl at ``orbit_rpm``, in x and y.
+    frame_info : ipywidgets.HTML
+        The shaft angle of the frame and the real time per frame.
+    status : ipywidgets.HTML
+        The status line; ``last_error`` holds the failure shown, or None (:class:`App`).
+    """
 
     title = "The Jeffcott rotor: unbalance response, critical speeds and orbits"
 

@@ -23,9 +23,62 @@ _DEG_PER_FRAME = 4.0
 
 
 class BearingKinematicsApp(App):
-    """Pick a bearing, set inner- and outer-ring speeds (rpm) and the contact angle; watch the
+    """Kinematics of a ball bearing and the frequencies of its defects.
+
+    Pick a bearing, set inner- and outer-ring speeds (rpm) and the contact angle; watch the
     rings, cage and balls move with a marked defect; read the characteristic frequencies and
-    orders; see where the defect's harmonics and sidebands fall."""
+    orders; see where the defect's harmonics and sidebands fall. The animation turns the
+    faster ring by 4° per frame whatever the speed, so the motion stays visible; the real
+    time per frame is shown beside the Play button.
+
+    Parameters
+    ----------
+    name : str, optional
+        Catalogue bearing to start from (:func:`rotorlab.bearing.catalogue`); default "6206".
+    inner_rpm, outer_rpm : float, optional
+        Initial ring speeds, rpm, signed (the sliders span ±3000 and clip them); defaults
+        1200 and 0.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``name`` is not a catalogue bearing (:func:`rotorlab.bearing.bearing`).
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The app: title, controls beside the schematic, status line, defect-line figure.
+    choice : ipywidgets.Dropdown
+        The catalogue bearing; choosing one also sets its contact angle.
+    inner_rpm, outer_rpm : ipywidgets.FloatSlider
+        Inner- and outer-ring speed, rpm, −3000 to 3000.
+    contact_angle : ipywidgets.FloatSlider
+        Contact angle α, °, 0 to 45.
+    defect : ipywidgets.Dropdown
+        The defect marked and whose lines are drawn: "outer", "inner", "ball", or "cage"
+        (no defect: the cage lines).
+    harmonics : ipywidgets.IntSlider
+        Harmonics of the defect frequency drawn, 1 to 10.
+    sidebands : ipywidgets.IntSlider
+        Sidebands drawn each side of each harmonic, 0 to 5.
+    play : ipywidgets.Play
+        The animation's frame counter, 0 to 3600 (60 ms a frame).
+    bearing : BallBearing
+        The bearing shown, with the slider's contact angle.
+    freqs : BearingFrequencies
+        Its characteristic frequencies at the ring speeds.
+    schematic : FigureWidget
+        Rings, cage and balls at the current frame (:func:`rotorlab.plotting.bearing_schematic`).
+    lines_figure : FigureWidget
+        The defect's harmonics and sidebands (:func:`rotorlab.plotting.defect_lines_figure`).
+    table : ipywidgets.HTML
+        FTF, BPFO, BPFI, BSF, 2×BSF and Z·|f_c| in Hz and as orders of |fᵢ − fₒ| ("–" when
+        the rings turn together).
+    frame_info : ipywidgets.HTML
+        The animation's time and the real time per frame.
+    status : ipywidgets.HTML
+        The status line; ``last_error`` holds the failure shown, or None (:class:`App`).
+    """
 
     title = "Ball-bearing kinematics and defect frequencies"
 

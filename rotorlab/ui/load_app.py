@@ -12,7 +12,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from ..bearing import BallBearing, bearing, catalogue, load_distribution
-from ..bearing.stiffness import clearance_sweep, stiffness_over_pitch, zero_round_off
+from ..bearing.stiffness import bearing_stiffness, clearance_sweep, zero_round_off
 from ..plotting.load import (
     load_distribution_figure,
     stiffness_figure,
@@ -88,10 +88,72 @@ has it.
 
 
 class LoadDistributionApp(App):
-    """Pick a catalogue bearing, set its clearance (negative = preload), the radial and axial
+    """Load distribution, load zone and stiffness of a ball bearing with rigid rings.
+
+    Pick a catalogue bearing, set its clearance (negative = preload), the radial and axial
     load, the load direction and the cage angle. See the ball loads on a polar chart with the
     load zone, the inner ring's displacement, the number of loaded balls, Q<sub>max</sub> and ε,
-    the stiffness over one ball pitch, and the varying compliance against clearance."""
+    the stiffness over one ball pitch, and the varying compliance against clearance. The
+    stiffness is computed for the load along −y and turned to the chosen direction (the
+    curve does not depend on it); the results that do not depend on the clearance slider,
+    the load direction or the cage angle are kept for the last 48 bearings and loads.
+
+    Parameters
+    ----------
+    name : str, optional
+        Catalogue bearing (:func:`rotorlab.bearing.catalogue`); default "6206".
+    radial_load : float, optional
+        Initial radial load, N; default 1000 (the slider spans 0 to 10 000 N and clips it).
+    clearance_um : float or None, optional
+        Initial diametral clearance, µm (negative = preload); None (default) takes the
+        bearing's own. The slider spans −20 to 80 µm and clips it.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``name`` is not a catalogue bearing, or the initial state has no solution (for
+        instance no load inside the clearance: the bearing then has no stiffness).
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The app: title, controls beside the table, status line, the three figures.
+    choice : ipywidgets.Dropdown
+        The catalogue bearing.
+    clearance : ipywidgets.FloatSlider
+        Diametral clearance P<sub>d</sub>, µm, −20 to 80 (negative = preload).
+    radial : ipywidgets.FloatSlider
+        Radial load F<sub>r</sub> on the inner ring, N, 0 to 10 000.
+    axial : ipywidgets.FloatSlider
+        Axial load F<sub>a</sub>, N, 0 to 5000.
+    load_angle : ipywidgets.FloatSlider
+        Direction of the radial load, ° from +x, −180 to 180 (default −90: downwards).
+    cage_angle : ipywidgets.FloatSlider
+        Cage angle ψ<sub>c</sub>, °, 0 to 360.
+    base : BallBearing
+        The catalogue bearing chosen, at its own clearance.
+    state : dict
+        What is shown: "b" the bearing at the slider's clearance, "ld" its
+        :class:`~rotorlab.bearing.LoadDistribution`, "bs" its
+        :class:`~rotorlab.bearing.BearingStiffness` over a pitch, "ptp" (peak-to-peak of the
+        varying compliance, m; fewest and most loaded balls over a pitch), "sweep" the
+        :class:`~rotorlab.bearing.ClearanceSweep` of the curve.
+    load_figure : FigureWidget
+        The ball loads on a polar chart with the load zone.
+    stiffness_figure : FigureWidget
+        The stiffness as the balls roll through one pitch.
+    compliance_figure : FigureWidget
+        The varying compliance against clearance; the diamond is the current clearance.
+    table : ipywidgets.HTML
+        Loaded balls, Q<sub>max</sub>, Stribeck number, ε, load zone, ring displacement,
+        stiffness here and over a pitch, varying compliance.
+    sweep_info : ipywidgets.HTML
+        The loads the curve was computed for.
+    explanation : ipywidgets.HTML
+        Why the varying-compliance curve zig-zags, beside it.
+    status : ipywidgets.HTML
+        The status line; ``last_error`` holds the failure shown, or None (:class:`App`).
+    """
 
     title = "Load distribution, load zone and stiffness of a ball bearing"
 
@@ -166,7 +228,7 @@ class LoadDistributionApp(App):
         ld = load_distribution(b, fr, axial_load=fa, load_angle=theta, cage_angle=psi_c)
         # the stiffness over a pitch for the load along the reference direction, turned to
         # the chosen one: a change of load direction needs no new equilibria
-        bs_ref = self._stiffness.get_or((b, fr, fa), lambda: stiffness_over_pitch(
+        bs_ref = self._stiffness.get_or((b, fr, fa), lambda: bearing_stiffness(
             b, fr, axial_load=fa, load_angle=REFERENCE_LOAD_ANGLE, n_angles=N_STIFFNESS_ANGLES))
         bs = bs_ref.rotated(theta - REFERENCE_LOAD_ANGLE)
         ptp = self._ptp.get_or((b, fr, fa), lambda: self._peak_to_peak(b, fr, fa))
@@ -181,7 +243,13 @@ class LoadDistributionApp(App):
 
     @staticmethod
     def curve_clearances() -> np.ndarray:
-        """The clearances of the varying-compliance curve, m: the slider's range."""
+        """The clearances of the varying-compliance curve: the slider's range.
+
+        Returns
+        -------
+        ndarray
+            Diametral clearances, m, from −20 to 80 µm every 2.5 µm.
+        """
         lo, hi = CLEARANCE_RANGE_UM
         return np.arange(lo, hi + 0.5 * CLEARANCE_STEP_UM, CLEARANCE_STEP_UM) * 1e-6
 

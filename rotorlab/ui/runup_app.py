@@ -75,9 +75,73 @@ def _campbell(top_rpm: float):
 
 
 class RunupApp(App):
-    """Run the thesis rig up with 30 g or 66 g in the disc (and optionally an outer-race
+    """Run-up and order tracking of the thesis rig.
+
+    Run the thesis rig up with 30 g or 66 g in the disc (and optionally an outer-race
     spall), and read a housing accelerometer as an STFT Campbell diagram, an order map,
-    order cuts and a fixed-rate against an order spectrum."""
+    order cuts and a fixed-rate against an order spectrum. A run is a nonlinear time
+    simulation (:func:`rotorlab.sim.simulate_rotor` at :data:`FS`), so the simulation
+    settings wait for the **Run** button; the analysis settings re-analyse the last
+    simulation at once (~0.1 s), and the colour range only redraws.
+
+    Parameters
+    ----------
+    first_run : {"now", "background"}, optional
+        "now" (default) simulates the defaults before the app is returned (notebooks,
+        tests); "background" returns at once with the controls, a "preparing the
+        simulation" note and the progress bar, and simulates in a background thread (the
+        Voilà app: the page shows at once, even while numba compiles on a new machine).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``first_run`` is not one of the two.
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The app: title, controls, the run row, status line, figures.
+    unbalance : ipywidgets.ToggleButtons
+        The unbalance mass in the disc, 30 g or 66 g (kg values; thesis §6.3.1.1).
+    top_speed : ipywidgets.ToggleButtons
+        The run-up's top speed, 1000 or 1200 rpm (from standstill, linear in time).
+    runup_time : ipywidgets.ToggleButtons
+        Duration of the run-up, 2 to 10 s.
+    defect : ipywidgets.Checkbox
+        An outer-race spall in bearing B (:data:`SPALL`: 1 mm × 10 µm, in its load zone).
+    motor : ipywidgets.Checkbox
+        The motor's order (≈ 11×) through the belt (:func:`rotorlab.rig.rig_motor`).
+    housing : ipywidgets.ToggleButtons
+        The housing the sensor is on: "A" (pulley end) or "B" (disc end).
+    direction : ipywidgets.ToggleButtons
+        The sensor's direction, "vertical" or "horizontal".
+    segment : ipywidgets.Dropdown
+        STFT segment, 512 to 4096 samples.
+    colour_range : ipywidgets.FloatSlider
+        Colour range of the maps, dB, 20 to 100 (on release).
+    run_controls : RunControls
+        The Run button, progress bar and busy note; also as ``run_button``, ``progress``
+        and ``busy``.
+    sim : RotorSimulation or None
+        The last simulation, None before the first one.
+    result : RunupAnalysis or None
+        Its analysis as shown, None before the first run has finished.
+    runs : int
+        Runs made after the first.
+    timings : dict of str to float
+        Time of each stage of the last run, s ("simulation", "analysis", "figures",
+        "total").
+    campbell_figure, order_map_figure, cut_figure, spectra_figure : FigureWidget or None
+        STFT Campbell diagram, order map, order cuts, fixed-rate and order spectra; None
+        before the first run.
+    figures : ipywidgets.VBox
+        Holds the figures (a "preparing" note before the first run).
+    kernel_ready : bool
+        Class attribute: the simulation kernel has run in this process (compiled, or loaded
+        from numba's cache).
+    status : ipywidgets.HTML
+        The status line; ``last_error`` holds the failure shown, or None (:class:`App`).
+    """
 
     title = "Run-up and order tracking"
     #: The simulation kernel has run in this process (compiled, or loaded from numba's
@@ -85,10 +149,8 @@ class RunupApp(App):
     kernel_ready = False
 
     def __init__(self, *, first_run: str = "now"):
-        """``first_run="now"`` simulates the defaults before the app is returned (notebooks,
-        tests); ``"background"`` returns at once with the controls, a "preparing the
-        simulation" note and the progress bar, and simulates in a background thread (the
-        Voilà app: the page shows at once, even while numba compiles on a new machine)."""
+        """Build the app and make its first run, now or in the background (``first_run``:
+        see the class docstring)."""
         super().__init__()
         v.choice("first_run", first_run, FIRST_RUN_MODES)
         self.run_controls = RunControls("simulate the run-up with these settings")
@@ -237,8 +299,16 @@ class RunupApp(App):
         return self._analyse()
 
     def run(self):
-        """Simulate, analyse and redraw with the current settings; on failure show why and
-        keep the last plots. Returns the analysis, or None."""
+        """Simulate, analyse and redraw with the current settings.
+
+        On failure the status line says why and the plots keep the last valid state. A call
+        during a run does nothing; before the first run has drawn, this is the first run.
+
+        Returns
+        -------
+        RunupAnalysis or None
+            The analysis, or None on failure (or when a run was going on).
+        """
         if self.running:  # a click that arrived during a run
             return None
         if self.campbell_figure is None:  # the first run failed: this is the first run
@@ -263,7 +333,13 @@ class RunupApp(App):
         return result
 
     def reanalyse(self):
-        """Analyse the last simulation again (sensor, STFT segment) and redraw."""
+        """Analyse the last simulation again (sensor, STFT segment) and redraw.
+
+        Returns
+        -------
+        RunupAnalysis or None
+            The new analysis; None during a run, before the first result, or on failure.
+        """
         if self.running or self.result is None:
             return None
         result = self._guarded(self._analyse)

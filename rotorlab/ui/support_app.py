@@ -91,12 +91,82 @@ def _fmt_pct(x: float) -> str:
 
 
 class SupportModelsApp(App):
-    """The thesis rig on four support models. Choose the model; for the improved one tune the
+    """Support models of the thesis rig: joints, ball bearings, housings.
+
+    The thesis rig on four support models. Choose the model; for the improved one tune the
     housing, belt and tilt stiffness by hand (log sliders within the physical bounds of
     :data:`rotorlab.rig.RIG_BOUNDS`) or fit them to the measured frequencies (thesis
     Table 6.1) by least squares; see the table of the five modes of every model against the
     measurements and the thesis's own predictions, the mode shapes at rest and the Campbell
-    diagram to 1500 rpm."""
+    diagram to 1500 rpm. The three models without parameters are computed once per process.
+
+    Parameters
+    ----------
+    variant : {"cylindrical", "spherical", "ball-bearing", "improved"}, optional
+        The support model shown first (:data:`rotorlab.rig.RIG_VARIANTS`); default
+        "improved".
+    **parameters
+        Initial values of the improved model's parameters, overriding
+        :data:`rotorlab.rig.RIG_PARAMETERS`: ``housing_kx``, ``housing_ky``,
+        ``belt_stiffness`` (N/m) and ``tilt_stiffness`` (N·m/rad), each within its
+        :data:`rotorlab.rig.RIG_BOUNDS`.
+
+    Raises
+    ------
+    ValueError
+        If ``variant`` is not one of the four, a parameter name is unknown, or a value lies
+        outside its bounds (or is a string that is not a number).
+    TypeError
+        If a parameter value is not a number.
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The app: title, controls beside the comparison and fit report, status line, the
+        frequency table, the Campbell diagram and its caption, the mode shape.
+    variant : ipywidgets.Dropdown
+        The support model shown: cylindrical joints, spherical joints, linearised ball
+        bearings, or the improved model (ball bearings on housings, pulley, belt).
+    sliders : dict of str to ipywidgets.FloatLogSlider
+        The improved model's parameters by name (``housing_kx``, ``housing_ky``,
+        ``belt_stiffness`` in N/m, ``tilt_stiffness`` in N·m/rad), within RIG_BOUNDS;
+        reported on release, enabled for the improved model only.
+    fit_button : ipywidgets.Button
+        "Fit to the measurements": least squares in log space within the bounds (about
+        6 s); the sliders then take the fitted values.
+    reset_button : ipywidgets.Button
+        "Starting guess": the sliders back to RIG_PARAMETERS.
+    mode : ipywidgets.Dropdown
+        The lateral mode whose shape is drawn (index into the four lateral modes).
+    state : RigState
+        The chosen model: its rotor, five frequencies (Hz, in the order of THESIS_MODES),
+        modes at rest and Campbell diagram.
+    improved : RigState
+        The improved model at the sliders' parameters.
+    models : dict
+        The five frequencies (Hz) of every model, by variant name.
+    fit_result : FitResult or None
+        The last fit's result, None before the first fit.
+    compute_seconds, recompute_seconds : float
+        Time of the last computation, and of the last update with its figures (NaN before
+        the first update), s.
+    table_figure : FigureWidget
+        The five modes of every model against the measurements.
+    campbell_figure : FigureWidget
+        The chosen model's Campbell diagram with the torsion line and the orders 1× and the
+        motor's.
+    mode_figure : FigureWidget
+        The chosen mode's shape at rest.
+    comparison : ipywidgets.HTML
+        The chosen model's frequencies against the measurements and the thesis's improved
+        model (Table 6.1).
+    fit_report : ipywidgets.HTML
+        The last fit: parameters, residuals, sensitivities, parameters on a bound.
+    campbell_caption : ipywidgets.HTML
+        What the Campbell diagram shows.
+    status : ipywidgets.HTML
+        The status line; ``last_error`` holds the failure shown, or None (:class:`App`).
+    """
 
     title = "Support models of the thesis rig: joints, ball bearings, housings"
 
@@ -167,7 +237,14 @@ class SupportModelsApp(App):
 
     # --- computation ---------------------------------------------------------------------
     def parameters(self) -> dict:
-        """The improved model's parameters as set on the sliders (SI: N/m, N·m/rad)."""
+        """The improved model's parameters as set on the sliders.
+
+        Returns
+        -------
+        dict of str to float
+            ``housing_kx``, ``housing_ky``, ``belt_stiffness`` (N/m) and ``tilt_stiffness``
+            (N·m/rad).
+        """
         return {name: float(s.value) for name, s in self.sliders.items()}
 
     def _compute(self):

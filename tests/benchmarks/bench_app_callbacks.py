@@ -106,7 +106,6 @@ def _load_rows(repeat: int, number: int) -> list[dict]:
 
     import rotorlab as rl
     from rotorlab.bearing import clearance_sweep
-    from rotorlab.bearing.stiffness import stiffness_over_pitch
     from rotorlab.ui import LoadDistributionApp
     from rotorlab.ui import load_app as la
 
@@ -188,18 +187,21 @@ def _load_rows(repeat: int, number: int) -> list[dict]:
             t_sweep / t_loop < 0.2,
         )
     )
-    # the stiffness over a pitch the same way: 20 cage angles solved together
+    # the stiffness over a pitch the same way: 20 cage angles solved together, against
+    # the same equilibria one load_distribution at a time
+    angles = np.arange(la.N_STIFFNESS_ANGLES) * 2 * np.pi / (b.n_balls * la.N_STIFFNESS_ANGLES)
     t_pitch = timeit_best(
-        lambda: stiffness_over_pitch(b, 1000.0, n_angles=la.N_STIFFNESS_ANGLES), repeat, number
+        lambda: rl.bearing_stiffness(b, 1000.0, n_angles=la.N_STIFFNESS_ANGLES), repeat, number
     )
     t_each = timeit_best(
-        lambda: rl.bearing_stiffness(b, 1000.0, n_angles=la.N_STIFFNESS_ANGLES), repeat, 1
+        lambda: [rl.load_distribution(b, 1000.0, cage_angle=a).stiffness for a in angles],
+        repeat, 1
     )
     rows.append(
         row(
             f"load app: stiffness over a pitch, {la.N_STIFFNESS_ANGLES} cage angles",
             t_pitch,
-            "bearing_stiffness (one equilibrium each)",
+            "load_distribution loop (one equilibrium each)",
             t_each,
             "ratio < 0.3",
             t_pitch / t_each < 0.3,
@@ -209,7 +211,7 @@ def _load_rows(repeat: int, number: int) -> list[dict]:
 
 
 def _linear_rows(repeat: int, number: int) -> list[dict]:
-    from rotorlab.examples import overhung_rotor_any_overhang
+    from rotorlab.examples import overhung_rotor
     from rotorlab.linear import campbell
     from rotorlab.ui import GyroscopicApp, SupportModelsApp
     from rotorlab.ui import gyroscopic_app as ga
@@ -217,7 +219,7 @@ def _linear_rows(repeat: int, number: int) -> list[dict]:
 
     rows = []
     gyro = GyroscopicApp()
-    rotor = overhung_rotor_any_overhang(0.15, 0.25, 0.02, 1.3e8)
+    rotor = overhung_rotor(None, 1.3e8, 0.0)
     speeds = gyro._speeds()
     t_app = timeit_best(_fresh(gyro.stiffness, 1e8, 1.05), repeat, number)
     t_bare = timeit_best(

@@ -129,7 +129,7 @@ def first_answer_thread(url: str, started_at: float, out: dict) -> threading.Thr
 def open_gallery_when_up(browser, server, timeout_s: float = RENDER_TIMEOUT_S):
     """Navigate to the gallery until the server takes the connection; wait for its links."""
     context = browser.new_context()
-    view = harness.open_view(context, server.url(harness.GALLERY), harness.GALLERY,
+    view = harness.open_view(context, server.gallery_url(), harness.GALLERY,
                              retry_refused_s=timeout_s)  # fmt: skip
     harness.wait_rendered(view, timeout_s, what="linksAt")
     return context, view
@@ -183,11 +183,17 @@ def open_at_start(browser, notebook: str, index: int) -> dict:
         clicked_at = time.time()  # a refused connection is retried: the user's wait counts
         view = harness.open_view(context, server.url(notebook), notebook,
                                  retry_refused_s=RENDER_TIMEOUT_S)  # fmt: skip
+        never_rendered = {}
         try:
             state = harness.wait_rendered(view, RENDER_TIMEOUT_S)
             render_s = (state["timeOrigin"] + state["renderedAt"]) / 1000 - clicked_at
-        except TimeoutError:
+        except TimeoutError as exc:  # what the page showed, for the report: CI keeps no more
             render_s = None
+            never_rendered = {"timeout": str(exc)[:2000],
+                              "page_text": harness.page_text(view.page)[:2000],
+                              "figures_in_page": harness.count_figures(view.page),
+                              "page_errors_text": harness.page_error_texts(view.page)}
+            log(f"{notebook} never rendered: {never_rendered}")
         opened_after_s = clicked_at - server.started_at
         record = harness.view_record(view, view.meter.snapshot())
         record["render_from_connected_navigation_s"] = record["render_s"]
@@ -195,7 +201,7 @@ def open_at_start(browser, notebook: str, index: int) -> dict:
         answering.join(timeout=1)
         record.update(opened_after_start_s=opened_after_s, render_s=render_s,
                       server_first_answer_s=answers.get("first_answer_s"),
-                      problems=view.meter.problems())  # fmt: skip
+                      problems=view.meter.problems(), **never_rendered)  # fmt: skip
         view.close()
         context.close()
         return record

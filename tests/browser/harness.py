@@ -55,6 +55,9 @@ REPO = Path(__file__).resolve().parents[2]
 APPS_DIR = REPO / "apps"
 ARTIFACTS = REPO / "test-artifacts"
 GALLERY = "index.ipynb"
+#: the gallery as `rotorlab serve` opens it: the plain page rotorlab._server renders from
+#: index.ipynb (no kernel, no widgets); voila/render/index.ipynb is the same notebook in Voilà
+GALLERY_PAGE = "voila/gallery"
 
 # Flags that keep Chromium from reaching for the network on its own (updates, sync, QUIC
 # probes), so that any request that leaves 127.0.0.1 comes from the page under test.
@@ -74,7 +77,8 @@ LOCAL_HOSTS = {"127.0.0.1", "localhost", "::1"}
 CONTROLS = (".widget-slider, .widget-dropdown, .widget-toggle-buttons, .widget-button, "
             ".widget-checkbox, .widget-text")  # fmt: skip
 FIGURES = ".js-plotly-plot"
-GALLERY_LINKS = "#rendered_cells a[href]:not(.anchor-link)"  # not the hidden ¶ heading anchors
+# the gallery's links, in the plain page (main) or in Voilà (not the hidden ¶ heading anchors)
+GALLERY_LINKS = "main a[href], #rendered_cells a[href]:not(.anchor-link)"
 # What Voilà or the widget manager put in the page when a cell, a kernel or a widget fails.
 PAGE_ERROR_TEXTS = (
     "There was an error when executing cell",
@@ -138,6 +142,10 @@ class VoilaServer:
 
     def url(self, notebook: str) -> str:
         return f"{self.base_url}voila/render/{notebook}"
+
+    def gallery_url(self) -> str:
+        """The gallery page `rotorlab serve` opens in the browser."""
+        return f"{self.base_url}{GALLERY_PAGE}"
 
     def static_url(self) -> str:
         """A small static file of the same server: the in-run reference for answer times."""

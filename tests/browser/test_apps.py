@@ -37,7 +37,7 @@ def assert_clean(problems: dict, error_texts: list[str], what: str) -> None:
 @pytest.fixture(scope="module")
 def gallery(voila_server, browser, artifacts_dir):
     context = browser.new_context()
-    view = harness.open_view(context, voila_server.url(GALLERY), GALLERY)
+    view = harness.open_view(context, voila_server.gallery_url(), GALLERY)
     try:
         harness.wait_rendered(view, 180, what="linksAt")
         view.meter.wait_quiet(1.0)  # late requests (fonts, extensions) still get recorded
