@@ -10,12 +10,39 @@ from . import _validate as v
 
 
 def anti_alias_decimate(x: np.ndarray, q: int, axis: int = -1) -> np.ndarray:
-    """Keep every ``q``-th sample of ``x`` along ``axis`` after a zero-phase FIR low-pass at
+    """Decimate ``x`` by ``q`` along ``axis`` behind a zero-phase anti-aliasing low-pass.
+
+    Keep every ``q``-th sample of ``x`` along ``axis`` after a zero-phase FIR low-pass at
     0.8 × the new Nyquist frequency (Hamming window, 40·q + 1 taps, applied forward and
     backward, i.e. |H|²): what a data-acquisition system's anti-aliasing filter does. The
     ends are extended by odd reflection over 3 filter lengths, as scipy's ``filtfilt`` does.
-    The forward–backward pair is applied as one FFT convolution. The output has ⌈n/q⌉
-    samples along ``axis``, at ``x[::q]``'s instants. ``q = 1`` returns ``x`` unchanged."""
+    The forward–backward pair is applied as one FFT convolution.
+
+    Parameters
+    ----------
+    x : array_like
+        Real, finite samples, any unit, at least 1-D (a scalar is refused), with at least 2
+        samples along ``axis`` when ``q`` > 1.
+    q : int
+        Decimation factor, in [1, 10000]; the new sampling rate is fs/q.
+    axis : int, optional
+        The time axis, in [−x.ndim, x.ndim − 1]; default −1 (the last).
+
+    Returns
+    -------
+    ndarray
+        ⌈n/q⌉ samples along ``axis`` (n the samples of ``x`` there), at ``x[::q]``'s
+        instants, in the unit of ``x``; the other axes unchanged. ``q = 1`` returns ``x``
+        unchanged (the very object given: neither checked nor converted to an array).
+
+    Raises
+    ------
+    TypeError
+        If ``q`` or ``axis`` is not an integer, or ``x`` is not an array of real numbers.
+    ValueError
+        If ``q`` or ``axis`` is out of range, ``x`` has a non-finite entry, is a scalar, or
+        has fewer than 2 samples along ``axis``.
+    """
     q = v.integer("q", q, 1, 10_000)
     if q == 1:
         return x

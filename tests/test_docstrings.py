@@ -58,42 +58,7 @@ _BARE_FIELDS = ("a dataclass whose fields are listed without an Attributes (or P
 
 #: Open gaps outside sim and ui: check id -> what is missing. Remove an entry when its
 #: docstring is fixed (the strict xfail then fails, as a reminder).
-KNOWN_GAPS = {
-    # rotorlab.signal: result dataclasses whose fields are described without a section
-    "rotorlab.signal.envelope.EnvelopeSpectrum:Parameters": _BARE_FIELDS,
-    "rotorlab.signal.markers.FaultMarkers:Parameters": _BARE_FIELDS,
-    "rotorlab.signal.runup_analysis.NaturalFrequencyLines:Parameters": _BARE_FIELDS,
-    "rotorlab.signal.order_tracking.OrderCut:Parameters": _BARE_FIELDS,
-    "rotorlab.signal.runup_analysis.OrderLine:Parameters": _BARE_FIELDS,
-    # rotorlab.signal: methods of the result objects
-    "rotorlab.signal.spectrum.Spectrum.db:Parameters": _NO_SECTIONS,
-    "rotorlab.signal.spectrum.Spectrum.db:Returns": _NO_SECTIONS,
-    "rotorlab.signal.spectrum.PowerSpectralDensity.db:Parameters": _NO_SECTIONS,
-    "rotorlab.signal.spectrum.PowerSpectralDensity.db:Returns": _NO_SECTIONS,
-    "rotorlab.signal.spectrum.PowerSpectralDensity.rms:Parameters": _NO_SECTIONS,
-    "rotorlab.signal.spectrum.PowerSpectralDensity.rms:Returns": _NO_SECTIONS,
-    "rotorlab.signal.stft.STFTCampbell.db:Parameters": _NO_SECTIONS,
-    "rotorlab.signal.stft.STFTCampbell.db:Returns": _NO_SECTIONS,
-    "rotorlab.signal.stft.STFTCampbell.order_line:Parameters": _NO_SECTIONS,
-    "rotorlab.signal.stft.STFTCampbell.order_line:Returns": _NO_SECTIONS,
-    "rotorlab.signal.stft.STFTCampbell.ridge:Returns": _NO_RETURNS,
-    "rotorlab.signal.markers.PeakMatches.describe:Returns": _NO_RETURNS,
-    # rotorlab.signal: functions
-    "rotorlab._dsp.anti_alias_decimate:Parameters": _NO_SECTIONS,
-    "rotorlab._dsp.anti_alias_decimate:Returns": _NO_SECTIONS,
-    "rotorlab.signal.markers.fault_markers:Parameters": _NO_SECTIONS,
-    "rotorlab.signal.markers.fault_markers:Returns": _NO_SECTIONS,
-    "rotorlab.signal.order_tracking.order_cut:Parameters": _NO_SECTIONS,
-    "rotorlab.signal.order_tracking.order_cut:Returns": _NO_SECTIONS,
-    "rotorlab.signal.order_tracking.order_spectrum:Parameters": _NO_SECTIONS,
-    "rotorlab.signal.order_tracking.order_spectrum:Returns": _NO_SECTIONS,
-    "rotorlab.signal.envelope.envelope_spectrum:Returns": _NO_RETURNS,
-    "rotorlab.signal.markers.match_peaks:Returns": _NO_RETURNS,
-    "rotorlab.signal.order_tracking.order_map:Returns": _NO_RETURNS,
-    "rotorlab.signal.envelope.select_band:Returns": _NO_RETURNS,
-    "rotorlab.signal.envelope.spectral_kurtosis:Returns": _NO_RETURNS,
-    "rotorlab.signal.order_tracking.tacho_to_angle:Returns": _NO_RETURNS,
-}
+KNOWN_GAPS: dict[str, str] = {}
 
 
 # ------------------------------------------------------------------ reading docstrings

@@ -259,6 +259,30 @@ def test_progress_reports_the_fraction_done_and_changes_nothing(rig):
         simulate_rotor(rotor, rl.rpm(600.0), 0.01, progress=0.5)
 
 
+def test_a_window_is_the_run_cut_in_time(rig):
+    # a window is the very samples of the run between two times (time the last axis of every
+    # array), and its displacements are the run's: an analyser started during the run
+    rotor, nodes = rig
+    run = simulate_rotor(rotor, rl.sim.runup(0.0, rl.rpm(600.0), 0.2), fs=2000.0)
+    part = run.window(0.05, 0.1)
+    keep = (run.time >= 0.05) & (run.time <= 0.1)
+    assert part.time.tolist() == run.time[keep].tolist() and part.time.size == 101
+    np.testing.assert_array_equal(part.states, run.states[:, keep])
+    np.testing.assert_array_equal(part.speed, run.speed[keep])
+    np.testing.assert_array_equal(part.housing_acceleration, run.housing_acceleration[..., keep])
+    # (the same products of fewer columns: BLAS may sum them in another order, 1e-12)
+    whole = run.displacement(nodes["disc"])
+    np.testing.assert_allclose(part.displacement(nodes["disc"]), whole[:, keep], rtol=0,
+                               atol=1e-12 * np.abs(whole).max())
+    assert run.window(0.15).time[-1] == run.time[-1] and part.fs == run.fs
+    with pytest.raises(ValueError, match="start=0.3 s"):
+        run.window(0.3)
+    with pytest.raises(ValueError, match="stop=0.01 s"):
+        run.window(0.05, 0.01)
+    with pytest.raises(ValueError, match="fewer than two samples"):
+        run.window(0.1, 0.1)
+
+
 def test_bad_input(rig):
     rotor, nodes = rig
     with pytest.raises(ValueError, match="lighter than the disc"):

@@ -121,8 +121,17 @@ def spectral_kurtosis(x, fs, nperseg, *, noverlap=None) -> SpectralKurtosis:
     noverlap : overlap, samples, in [0, nperseg − 1]; default 3·nperseg // 4 (Antoni's
         choice for a Hann window).
 
-    A bin carrying no power at all (⟨|X|²⟩ = 0) reads 0. A channel that is identically
-    constant has no spectral kurtosis: ValueError.
+    Returns
+    -------
+    SpectralKurtosis
+        ``kurtosis`` (n_f,) or (n_channels, n_f), dimensionless, at the n_f = nperseg // 2 + 1
+        bin frequencies k·fs/nperseg, Hz. A bin carrying no power at all (⟨|X|²⟩ = 0) reads
+        0.
+
+    Raises
+    ------
+    ValueError
+        A channel that is identically constant has no spectral kurtosis.
     """
     fs = check_fs(fs)
     x = check_signal(x)
@@ -191,6 +200,13 @@ def select_band(x, fs, *, npersegs=None) -> BandSelection:
     fs : sampling rate, Hz.
     npersegs : window lengths to scan, samples (each in [8, n_t]); default those of
         16, 32, …, 512 that are ≤ n_t // 4 (at least four segments each).
+
+    Returns
+    -------
+    BandSelection
+        Per channel, the band (f_lo, f_hi), Hz, centred on the frequency of the largest SK
+        (the DC and Nyquist bins left out) and 2·fs/nperseg wide, kept inside (0, fs/2);
+        ``levels`` holds the :class:`SpectralKurtosis` of every window length scanned.
     """
     fs = check_fs(fs)
     x = check_signal(x, min_samples=MIN_SK_SAMPLES,
@@ -231,14 +247,23 @@ def select_band(x, fs, *, npersegs=None) -> BandSelection:
 
 @dataclass(frozen=True)
 class EnvelopeSpectrum(Spectrum):
-    """0-peak amplitude spectrum of the (mean-removed) envelope of the band-passed signal;
-    the :class:`Spectrum` fields, plus:
+    """0-peak amplitude spectrum of the (mean-removed) envelope of the band-passed signal.
 
-    band_hz : (2,) or (n_channels, 2): the band-pass (f_lo, f_hi), Hz.
-    band_selection : the :class:`BandSelection` that chose it, or None if the user gave it.
-    envelope : (n_t,) or (n_channels, n_t): the Hilbert envelope |x_b + j·H[x_b]| (or its
-        square if ``squared``), mean included, in the signal's unit (squared).
-    squared : True for the squared-envelope spectrum.
+    Made by :func:`envelope_spectrum`: the :class:`Spectrum` fields (``frequencies_hz``,
+    ``amplitude`` — in the signal's unit, unit² when ``squared`` —, ``fs``, ``window``,
+    ``nfft``, ``n_samples``, ``enbw_hz``), plus those below.
+
+    Attributes
+    ----------
+    band_hz : ndarray
+        (2,) or (n_channels, 2): the band-pass (f_lo, f_hi), Hz.
+    band_selection : BandSelection or None
+        The :class:`BandSelection` that chose it, or None if the user gave it.
+    envelope : ndarray
+        (n_t,) or (n_channels, n_t): the Hilbert envelope |x_b + j·H[x_b]| (or its square if
+        ``squared``), mean included, in the signal's unit (squared).
+    squared : bool
+        True for the squared-envelope spectrum.
     """
 
     band_hz: np.ndarray
@@ -286,6 +311,13 @@ def envelope_spectrum(x, fs, *, band=None, filter_order=4, squared=False, window
         unit².
     window, nfft : passed to :func:`~rotorlab.signal.spectrum` for the envelope.
     npersegs : window lengths scanned by the automatic band selection, samples.
+
+    Returns
+    -------
+    EnvelopeSpectrum
+        The 0-peak amplitude spectrum of the mean-removed envelope (the signal's unit, unit²
+        if ``squared``), with the band used, the :class:`BandSelection` that chose it (None
+        for a given band) and the envelope itself.
     """
     fs = check_fs(fs)
     x = check_signal(x)

@@ -24,9 +24,23 @@ BACKGROUND_SPAN = 10
 
 @dataclass(frozen=True)
 class FaultMarkers:
-    """Lines of one defect, ready to draw: ``frequency_hz`` (n,) Hz sorted, ``label``
-    (n,) text such as "2×BPFI − 1×f_i", ``is_sideband`` (n,) bool; ``lines`` is the
-    :class:`~rotorlab.bearing.kinematics.DefectLines` they come from."""
+    """Lines of one defect, ready to draw.
+
+    Made by :func:`fault_markers`.
+
+    Attributes
+    ----------
+    defect : str
+        "outer", "inner", "ball" or "cage".
+    frequency_hz : ndarray
+        (n,) line frequencies, Hz, ≥ 0, sorted.
+    label : tuple of str
+        (n,) text such as "2×BPFI − 1×f_i".
+    is_sideband : ndarray of bool
+        (n,) True for a sideband, False for a harmonic (carrier).
+    lines : DefectLines
+        The :class:`~rotorlab.bearing.kinematics.DefectLines` they come from.
+    """
 
     defect: str
     frequency_hz: np.ndarray
@@ -37,9 +51,38 @@ class FaultMarkers:
 
 def fault_markers(freqs: BearingFrequencies, defect: str, *, n_harmonics: int = 3,
                   n_sidebands: int = 2, max_frequency: float | None = None) -> FaultMarkers:
-    """Marker frequencies (Hz) and labels of ``defect`` ("outer", "inner", "ball", "cage")
-    at the operating point ``freqs``; arguments as
-    :func:`~rotorlab.bearing.kinematics.defect_lines` (``max_frequency`` in Hz)."""
+    """Marker frequencies (Hz) and labels of ``defect`` at the operating point ``freqs``.
+
+    Arguments as :func:`~rotorlab.bearing.kinematics.defect_lines`, which computes the lines
+    (and checks the arguments).
+
+    Parameters
+    ----------
+    freqs : BearingFrequencies
+        Frequencies of one operating speed (scalar speeds), from
+        :func:`rotorlab.bearing.kinematics.bearing_frequencies`.
+    defect : {"outer", "inner", "ball", "cage"}
+        "outer": n·BPFO, modulated at the outer-ring speed (none for a stationary outer
+        ring); "inner": n·BPFI ± j·f_i; "ball": 2n·BSF ± j·FTF; "cage": n·FTF.
+    n_harmonics : int, optional
+        Number of harmonics n, in [1, 1000]; default 3.
+    n_sidebands : int, optional
+        Sidebands j on each side of every harmonic, in [0, 1000]; default 2.
+    max_frequency : float, optional
+        Hz, > 0: lines above it are dropped. Default None (all kept).
+
+    Returns
+    -------
+    FaultMarkers
+        The lines sorted by frequency (Hz), their labels and which are sidebands.
+
+    Raises
+    ------
+    TypeError
+        If ``freqs`` is not the :class:`BearingFrequencies` of one operating speed.
+    ValueError
+        If ``defect`` is unknown or a count or ``max_frequency`` is out of range.
+    """
     lines = defect_lines(freqs, defect, n_harmonics=n_harmonics, n_sidebands=n_sidebands,
                          max_frequency=max_frequency)
     return FaultMarkers(
@@ -88,11 +131,19 @@ class PeakMatches:
 
     @property
     def all_found(self) -> bool:
+        """True when every expected line was found."""
         return bool(np.all(self.found))
 
     def describe(self) -> list[str]:
-        """One sentence per line, e.g. "BPFO found at 71.0 Hz (expected 70.9 Hz),
-        amplitude 0.0123, 24.1 dB above background"."""
+        """One sentence per line, in the order of :attr:`label`.
+
+        Returns
+        -------
+        list of str
+            E.g. "BPFO found at 71.0 Hz (expected 70.9 Hz), amplitude 0.0123, 24.1 dB above
+            background", or, for a line not found, "BPFO not found within ±1 Hz of 70.9 Hz
+            (10 dB above background)".
+        """
         out = []
         for i, name in enumerate(self.label):
             if self.found[i]:
@@ -150,7 +201,14 @@ def match_peaks(spectrum, lines, tolerance_hz, *, min_snr_db=10.0, pick="largest
     pick : "largest" (default: the highest qualifying peak in the window — robust when the
         line is off its nominal frequency) or "nearest" (the qualifying peak closest to the
         expected frequency).
-    channel : which channel of a 2-D spectrum.
+    channel : which channel of a 2-D spectrum, in [0, n_channels − 1] (required then); for
+        a 1-D spectrum None (default) or 0.
+
+    Returns
+    -------
+    PeakMatches
+        Per expected line: whether a qualifying peak was found, its bin frequency (Hz) and
+        amplitude (NaN where not found), and the background it was judged against.
     """
     f, a = _amplitude_of(spectrum, channel)
     expected, labels = _expected(lines)

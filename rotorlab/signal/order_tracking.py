@@ -174,9 +174,20 @@ class OrderMap:
 class OrderCut:
     """One order of an :class:`OrderMap` against shaft speed.
 
-    order : the requested order; bin_order : the map's bin read (the nearest), cycles/rev.
-    speeds (n_blocks,) rad/s; times (n_blocks,) s; amplitude (n_blocks,) or
-    (n_channels, n_blocks), 0-peak.
+    Made by :func:`order_cut`.
+
+    Attributes
+    ----------
+    order : float
+        The requested order, cycles/rev.
+    bin_order : float
+        The map's bin read (the nearest), cycles/rev.
+    speeds : ndarray
+        (n_blocks,) mean shaft speed of each block, rad/s.
+    times : ndarray
+        (n_blocks,) s, when the shaft passed each block's middle angle.
+    amplitude : ndarray
+        (n_blocks,) or (n_channels, n_blocks), 0-peak, signal unit.
     """
 
     order: float
@@ -217,7 +228,8 @@ def check_shaft_angle(shaft_angle, n: int) -> np.ndarray:
 
 
 def check_orders(samples_per_rev, max_order) -> tuple[int, float]:
-    """samples_per_rev (integer ≥ 4) and max_order in (0, samples_per_rev/2)."""
+    """samples_per_rev (integer in [4, 2²⁰]) and max_order in [MIN_ORDER, samples_per_rev/2)
+    (default samples_per_rev/2.56)."""
     spr = v.integer("samples_per_rev", samples_per_rev, 4, 2**20)
     if max_order is None:
         return spr, spr / DEFAULT_OVERSAMPLING
@@ -360,10 +372,11 @@ def resample_angle(x, fs, shaft_angle, *, samples_per_rev, max_order=None) -> An
         Shaft angle at every sample of x, rad, strictly increasing (e.g.
         ``BearingSimulation.shaft_angle`` or :func:`tacho_to_angle`).
     samples_per_rev : int
-        Angular sampling rate N, samples per revolution, ≥ 4; orders up to N/2 exist.
+        Angular sampling rate N, samples per revolution, in [4, 2²⁰]; orders up to N/2
+        exist.
     max_order : float, optional
-        Highest order kept, cycles/rev, in (0, N/2); default N/2.56. Its frequency at the
-        top speed, max_order·Ω_max/2π, must be below fs/2.
+        Highest order kept, cycles/rev, in [0.001, N/2); default N/2.56. Its frequency at
+        the top speed, max_order·Ω_max/2π, must be below fs/2.
 
     Returns
     -------
@@ -431,6 +444,12 @@ def tacho_to_angle(pulse_times, pulses_per_rev, t, *, method="cubic") -> np.ndar
         interval, so the angle errs by up to α·Δt²/8 (α the angular acceleration, rad/s²,
         Δt the pulse interval); always monotonic. A cubic spline that would not increase
         (pulse trains with abrupt speed changes) is refused: use "linear".
+
+    Returns
+    -------
+    ndarray or float
+        Shaft angle at each of ``t``, rad, shape of ``t``, 0 at the first pulse. For a scalar
+        ``t``: a 0-d array with "cubic", a float with "linear".
     """
     v.choice("method", method, TACHO_METHODS)
     ppr = v.integer("pulses_per_rev", pulses_per_rev, 1, 2**20)
@@ -477,10 +496,40 @@ def order_spectrum(x, fs, shaft_angle, *, samples_per_rev, max_order=None,
 
     ``x``, ``fs``, ``shaft_angle``, ``samples_per_rev``, ``max_order`` as
     :func:`resample_angle`; the angle-domain signal is cut to whole revolutions (so integer
-    orders fall on bins) and its amplitude spectrum taken with ``window`` (default
-    "flattop": amplitudes to ~1e-3 wherever the order falls between bins — bearing orders
-    such as BPFO/f_r = 3.58 rarely fall on one; "hann" for three times finer resolution).
-    Returns orders 0 … max_order, resolution 1/n_revolutions.
+    orders fall on bins) and its amplitude spectrum taken with ``window``.
+    ``rotorlab.signal.order_track`` is another name for this function.
+
+    Parameters
+    ----------
+    x : array (n_t,) or (n_channels, n_t)
+        Real samples, time last, any unit; n_t ≥ 16.
+    fs : float
+        Sampling rate, Hz.
+    shaft_angle : array (n_t,)
+        Shaft angle at every sample of x, rad, strictly increasing.
+    samples_per_rev : int
+        Angular sampling rate N, samples per revolution, in [4, 2²⁰].
+    max_order : float, optional
+        Highest order kept, cycles/rev, in [0.001, N/2); default N/2.56. Its frequency at
+        the top speed must be below fs/2.
+    window : str, tuple or array, optional
+        Window of the whole angle-domain record (see
+        :func:`rotorlab.signal.spectrum.window_array`; an array needs one weight per
+        sample, n_revolutions·N). Default "flattop": amplitudes to ~1e-3 wherever the order
+        falls between bins — bearing orders such as BPFO/f_r = 3.58 rarely fall on one;
+        "hann" for three times finer resolution.
+
+    Returns
+    -------
+    OrderSpectrum
+        0-peak amplitudes (signal unit) at orders 0 … max_order, resolution
+        1/n_revolutions cycles/rev.
+
+    Raises
+    ------
+    ValueError
+        Besides the checks of :func:`resample_angle`: if less than one whole revolution is
+        left once resampled.
     """
     a = resample_angle(x, fs, shaft_angle, samples_per_rev=samples_per_rev,
                        max_order=max_order)
@@ -509,12 +558,21 @@ def order_map(x, fs, shaft_angle, *, revs_per_block, samples_per_rev, max_order=
     Parameters
     ----------
     x, fs, shaft_angle, samples_per_rev, max_order : as :func:`resample_angle`.
-    revs_per_block : int ≥ 1
-        Revolutions per block: order resolution 1/revs_per_block; a block's speed is its
-        mean speed, so fewer revolutions resolve rpm better (the analyser's trade-off).
+    revs_per_block : int
+        Revolutions per block, in [1, the whole revolutions of the resampled record]: order
+        resolution 1/revs_per_block; a block's speed is its mean speed, so fewer
+        revolutions resolve rpm better (the analyser's trade-off).
     overlap : float in [0, 1)
         Fraction of a block shared with the next (default 0.5).
     window : window of each block (default "flattop", see :func:`order_spectrum`).
+
+    Returns
+    -------
+    OrderMap
+        ``amplitude`` (n_o, n_blocks) or (n_channels, n_o, n_blocks), 0-peak, against orders
+        0 … max_order (resolution 1/revs_per_block cycles/rev) and each block's mean speed
+        (rad/s) and middle time (s); blocks start every
+        round(revs_per_block·samples_per_rev·(1 − overlap)) angle samples (at least one).
     """
     a = resample_angle(x, fs, shaft_angle, samples_per_rev=samples_per_rev,
                        max_order=max_order)
@@ -550,7 +608,28 @@ def order_map(x, fs, shaft_angle, *, revs_per_block, samples_per_rev, max_order=
 
 def order_cut(order_map: OrderMap, order) -> OrderCut:
     """Amplitude of one order against shaft speed, read at the map's nearest order bin
-    (exact on a bin; with the default flat-top window within ~1e-3 between bins)."""
+    (exact on a bin; with the default flat-top window within ~1e-3 between bins).
+
+    Parameters
+    ----------
+    order_map : OrderMap
+        The map, from :func:`order_map`.
+    order : float
+        The shaft order, cycles/rev, in [0, order_map.max_order].
+
+    Returns
+    -------
+    OrderCut
+        The amplitude of the nearest order bin in every block, 0-peak, against the blocks'
+        speeds (rad/s) and times (s).
+
+    Raises
+    ------
+    TypeError
+        If ``order_map`` is not an :class:`OrderMap`.
+    ValueError
+        If ``order`` is out of range.
+    """
     if not isinstance(order_map, OrderMap):
         raise TypeError(f"order_map must be an OrderMap (from order_map()), got "
                         f"{type(order_map).__name__}")

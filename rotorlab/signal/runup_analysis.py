@@ -40,8 +40,20 @@ DEFAULT_MIN_SPEED = 100.0 * 2.0 * math.pi / 60.0
 
 @dataclass(frozen=True)
 class OrderLine:
-    """A shaft order drawn on the diagrams: ``name`` (e.g. "1×", "BPFO 3.55×"), ``order``
-    (cycles/rev) and its frequency ``frequency_hz`` (n_seg,) at the STFT segments' speeds."""
+    """A shaft order drawn on the diagrams.
+
+    Made by :func:`runup_analysis` (:attr:`RunupAnalysis.order_lines`).
+
+    Attributes
+    ----------
+    name : str
+        E.g. "1×", "BPFO 3.55×".
+    order : float
+        The order, cycles/rev.
+    frequency_hz : ndarray
+        (n_seg,) its frequency at the STFT segments' speeds, Hz
+        (:meth:`STFTCampbell.order_line`).
+    """
 
     name: str
     order: float
@@ -52,9 +64,21 @@ class OrderLine:
 class NaturalFrequencyLines:
     """Natural frequencies of a linear model against speed, for the Campbell overlay.
 
-    speeds (n_s,) rad/s; frequencies_hz (n_s, n_modes) Hz (branches above the diagram's
-    top frequency are left out); whirl (n_s, n_modes) "forward"/"backward"/"mixed";
-    source: one line on the model they came from."""
+    Made by :func:`runup_analysis` from the :class:`~rotorlab.CampbellResult` it is given.
+
+    Attributes
+    ----------
+    speeds : ndarray
+        (n_s,) shaft speeds, rad/s.
+    frequencies_hz : ndarray
+        (n_s, n_modes) natural frequencies, Hz (branches above the diagram's top frequency
+        are left out).
+    whirl : ndarray of str
+        (n_s, n_modes) "forward"/"backward"/"mixed" (or "planar", as in the
+        :class:`~rotorlab.CampbellResult`).
+    source : str
+        One line on the model they came from.
+    """
 
     speeds: np.ndarray
     frequencies_hz: np.ndarray

@@ -140,8 +140,19 @@ class Spectrum:
         return self.fs / self.nfft
 
     def db(self, reference: float = 1.0) -> np.ndarray:
-        """20·log10(amplitude / reference), dB re ``reference`` (signal unit); amplitudes
-        below reference·1e-15 are reported at −300 dB instead of −inf."""
+        """The amplitude in decibels, 20·log10(amplitude / reference).
+
+        Parameters
+        ----------
+        reference : float, optional
+            The 0 dB amplitude, in the signal's unit, > 0 (finite); default 1.
+
+        Returns
+        -------
+        ndarray
+            Shape of :attr:`amplitude`, dB re ``reference``; amplitudes below
+            reference·1e-15 are reported at −300 dB instead of −inf.
+        """
         ref = v.positive("reference", reference)
         return 20.0 * np.log10(np.maximum(self.amplitude / ref, DB_FLOOR))
 
@@ -228,9 +239,23 @@ class PowerSpectralDensity:
         return self.fs / self.nperseg
 
     def rms(self, band=None):
-        """Root of ∫ PSD df over all bins, or over the bins with f in ``band`` = (f_lo, f_hi)
-        Hz: the RMS in the signal's unit (the standard deviation when the mean was removed,
-        Parseval). Float for one channel, (n_channels,) array otherwise."""
+        """Root of ∫ PSD df over all bins or over a band: the RMS (Parseval).
+
+        The integral is the sum of :attr:`psd` over the bins kept times the bin spacing
+        :attr:`resolution_hz`.
+
+        Parameters
+        ----------
+        band : (float, float), optional
+            (f_lo, f_hi), Hz, with 0 < f_lo < f_hi < fs/2: the bins with f_lo ≤ f ≤ f_hi are
+            summed. Default None: all bins, 0 … fs/2.
+
+        Returns
+        -------
+        float or ndarray
+            The RMS in the signal's unit (the standard deviation when the mean was removed):
+            a float for one channel, an (n_channels,) array otherwise.
+        """
         keep = np.ones(self.frequencies_hz.size, dtype=bool)
         if band is not None:
             lo, hi = check_band(band, self.fs)
@@ -240,7 +265,19 @@ class PowerSpectralDensity:
         return float(root) if root.ndim == 0 else root
 
     def db(self, reference: float = 1.0) -> np.ndarray:
-        """10·log10(psd / reference), dB re ``reference`` (unit²/Hz); floor −300 dB."""
+        """The PSD in decibels, 10·log10(psd / reference).
+
+        Parameters
+        ----------
+        reference : float, optional
+            The 0 dB density, (signal unit)²/Hz, > 0 (finite); default 1.
+
+        Returns
+        -------
+        ndarray
+            Shape of :attr:`psd`, dB re ``reference`` (unit²/Hz); floor −300 dB (densities
+            below reference·1e-30).
+        """
         ref = v.positive("reference", reference)
         return 10.0 * np.log10(np.maximum(self.psd / ref, DB_FLOOR**2))
 

@@ -115,13 +115,35 @@ class STFTCampbell:
         return self.fs / self.nperseg
 
     def db(self, reference: float = 1.0) -> np.ndarray:
-        """20·log10(amplitude / reference), dB re ``reference``; floor −300 dB."""
+        """The amplitude in decibels, 20·log10(amplitude / reference).
+
+        Parameters
+        ----------
+        reference : float, optional
+            The 0 dB amplitude, in the signal's unit, > 0 (finite); default 1.
+
+        Returns
+        -------
+        ndarray
+            Shape of :attr:`amplitude`, dB re ``reference``; floor −300 dB (amplitudes below
+            reference·1e-15).
+        """
         ref = v.positive("reference", reference)
         return 20.0 * np.log10(np.maximum(self.amplitude / ref, DB_FLOOR))
 
     def order_line(self, order) -> np.ndarray:
-        """Frequency of shaft order ``order`` (≥ 0, e.g. 1, 2, 3.58) at each segment:
-        order·Ω/2π, Hz, shape (n_seg,)."""
+        """Frequency of a shaft order at each segment, order·Ω/2π.
+
+        Parameters
+        ----------
+        order : float
+            The shaft order, cycles/rev, finite and ≥ 0 (e.g. 1, 2, 3.58).
+
+        Returns
+        -------
+        ndarray
+            (n_seg,) frequency, Hz, at the segments' speeds :attr:`speeds`.
+        """
         order = v.non_negative("order", order)
         return order * self.speeds / (2.0 * math.pi)
 
@@ -141,6 +163,21 @@ class STFTCampbell:
             A frequency track, Hz: a constant (a resonance: a horizontal Campbell line),
             one value per segment, or a function of the shaft speed in rad/s returning Hz
             (e.g. a natural frequency interpolated from :func:`rotorlab.campbell`).
+
+        Returns
+        -------
+        Ridge
+            Per segment, the expected frequency (Hz) and the refined frequency (Hz) and
+            0-peak amplitude (signal unit) of the strongest bin within the band, NaN where
+            the band holds no bin of the diagram (``valid`` False).
+
+        Raises
+        ------
+        TypeError
+            If neither or both of ``order`` and ``track_hz`` are given.
+        ValueError
+            If ``order`` is negative, ``tolerance_hz`` is below half a bin (or not finite), or
+            ``track_hz`` has neither one value nor one per segment.
         """
         expected = self._expected(order, track_hz)
         half_bin = 0.5 * self.resolution_hz

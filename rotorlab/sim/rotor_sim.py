@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 import time
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.linalg as sla
@@ -320,6 +320,41 @@ class RotorSimulation:
         n = self.reduced.K.shape[0]
         q = self.states[:n]
         return np.stack([self.reduced.shape(node, "x") @ q, self.reduced.shape(node, "y") @ q])
+
+    def window(self, start: float, stop: float | None = None) -> RotorSimulation:
+        """The part of the run between two times, as a simulation of its own.
+
+        What an analyser records when it is started during a run (the samples keep their
+        times; every array is cut along its last axis, time).
+
+        Parameters
+        ----------
+        start : float
+            First time kept, s, in [0, the run's last time].
+        stop : float, optional
+            Last time kept, s, in [start, the run's last time]; default the run's end.
+
+        Returns
+        -------
+        RotorSimulation
+            The samples with start ≤ t ≤ stop.
+
+        Raises
+        ------
+        ValueError
+            If a time is outside the run, or the window holds fewer than two samples.
+        """
+        end = float(self.time[-1])
+        start = v.in_range("start", start, 0.0, end, "s")
+        stop = end if stop is None else v.in_range("stop", stop, start, end, "s")
+        keep = (self.time >= start) & (self.time <= stop)
+        if np.count_nonzero(keep) < 2:
+            raise ValueError(f"start={start:g} s, stop={stop:g} s: the window holds fewer than "
+                             f"two samples at fs={self.fs:g} Hz")
+        return replace(self, time=self.time[keep], shaft_angle=self.shaft_angle[keep],
+                       speed=self.speed[keep], states=self.states[:, keep],
+                       bearing_forces=self.bearing_forces[..., keep],
+                       housing_acceleration=self.housing_acceleration[..., keep])
 
 
 def simulate_rotor(

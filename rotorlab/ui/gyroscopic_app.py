@@ -29,9 +29,30 @@ LIGHT_DENSITY = 1e-3
 
 
 def cantilever_fe(overhang: float, disc: Disc, shaft: ShaftSection) -> Rotor:
-    """The closed form's idealisation as a finite-element model: one Euler–Bernoulli element
-    of ``shaft``'s section and modulus, ``overhang`` (m) long, without rotary inertia and
-    (nearly) without mass, clamped at node 0, ``disc`` at node 1."""
+    """The closed form's idealisation as a finite-element model.
+
+    One Euler–Bernoulli element (no shear) of ``shaft``'s section and modulus, ``overhang``
+    long, without rotary inertia and (nearly) without mass (density 1e-3 kg/m³), clamped at
+    node 0 (a cylindrical joint), ``disc`` at node 1.
+
+    Parameters
+    ----------
+    overhang : float
+        Length of the cantilever, m, in [1e-6, 100] (checked by
+        :class:`~rotorlab.rotor.ShaftSection`).
+    disc : Disc
+        The overhung disc: its mass (kg) and polar and diametral inertias (kg·m²) are put
+        at node 1 (its own node is not used).
+    shaft : ShaftSection
+        The shaft section whose outer diameter (m) and material (its modulus; the density
+        is replaced) the element takes; the element is solid (an inner diameter is not
+        carried over).
+
+    Returns
+    -------
+    Rotor
+        Two nodes, one element, clamped at node 0, the disc at node 1.
+    """
     light = replace(shaft.material, density=LIGHT_DENSITY, name="massless shaft")
     d = Disc(1, disc.mass, disc.polar_inertia, disc.diametral_inertia)
     return Rotor([ShaftSection(overhang, shaft.outer_diameter, material=light)], [d],
@@ -39,7 +60,25 @@ def cantilever_fe(overhang: float, disc: Disc, shaft: ShaftSection) -> Rotor:
 
 
 def parse_orders(text: str) -> tuple[float, ...]:
-    """"1, 2, 0.5" -> (1.0, 2.0, 0.5); raises ValueError naming the bad entry."""
+    """The excitation orders typed in the app's text box: "1, 2, 0.5" -> (1.0, 2.0, 0.5).
+
+    Parameters
+    ----------
+    text : str
+        Orders separated by commas, semicolons or white space; each a number, finite and
+        > 0, cycles/rev, optionally with a "×" or "x" (e.g. "2×"). At least one.
+
+    Returns
+    -------
+    tuple of float
+        The orders, cycles/rev, in the order given, repeats dropped.
+
+    Raises
+    ------
+    ValueError
+        If ``text`` holds no order, or an entry is not a number or not finite and > 0; the
+        message names the bad entry.
+    """
     items = [t for t in re.split(r"[,;\s]+", text.strip()) if t]
     if not items:
         raise ValueError("excitation orders: give at least one order, e.g. '1' or '1, 2'")

@@ -59,8 +59,51 @@ _LABELS = {
 
 
 class RigState:
-    """Everything shown for one support model: the rotor, its five frequencies (Hz, order of
-    THESIS_MODES), the modes at rest, the lateral-mode indices and the Campbell diagram."""
+    """Everything shown for one support model.
+
+    The rotor, its five frequencies (Hz, order of THESIS_MODES), the modes at rest, the
+    lateral-mode indices and the Campbell diagram; computed on construction.
+
+    Parameters
+    ----------
+    variant : {"cylindrical", "spherical", "ball-bearing", "improved"}
+        The support model (:data:`rotorlab.rig.RIG_VARIANTS`), as
+        :func:`rotorlab.rig.thesis_rig`.
+    parameters : dict
+        Overrides of :data:`rotorlab.rig.RIG_PARAMETERS` passed to
+        :func:`rotorlab.rig.thesis_rig` (``housing_kx``, ``housing_ky``,
+        ``belt_stiffness`` in N/m, ``tilt_stiffness`` in N·m/rad, each in [1, 1e15]); empty
+        for the joint and ball-bearing models. Kept as given, not copied.
+
+    Attributes
+    ----------
+    variant : str
+        The support model.
+    parameters : dict
+        The parameters it was built with.
+    rotor : Rotor
+        The lateral model.
+    nodes : dict
+        Node numbers of the ``pulley``, ``bearing_a``, ``bearing_b`` and ``disc``.
+    frequencies_hz : ndarray
+        (5,) Hz, in the order of THESIS_MODES: 1st bending H, 1st bending V, torsion (the
+        torsional model's first mode), 2nd bending H, 2nd bending V.
+    modal : ModalResult
+        The lateral modes at rest (12 solved), degenerate pairs turned so that the
+        horizontal mode moves along x and the vertical along y.
+    lateral : tuple of int
+        Indices into ``modal`` of the lateral modes of THESIS_MODES (1st H, 1st V, 2nd H,
+        2nd V).
+    campbell : CampbellResult
+        The 4 lowest lateral modes at 31 speeds from 0 to 1500 rpm, with the orders 1× and
+        the motor's (≈ 11×).
+
+    Raises
+    ------
+    ValueError
+        If ``variant`` or a parameter name is unknown, or a value is out of range (from
+        :func:`rotorlab.rig.thesis_rig`).
+    """
 
     def __init__(self, variant: str, parameters: dict):
         rotor, torsion, nodes = thesis_rig(variant, **parameters)
