@@ -388,3 +388,17 @@ def test_ball_forces_of_a_bearing_run_are_checked_for_finiteness(monkeypatch):
     monkeypatch.setattr(bearing_sim.kern, "integrate_rk4", poisoned)
     with pytest.raises(ValueError, match=r"non-finite state or ball force"):
         rl.simulate_bearing(B, 100.0, 500.0, 0.005, 5000.0)
+
+
+def test_contact_loads_that_do_not_fit_an_array_contact_are_named():
+    # hypothesis (test_point_contact): an empty load array on a two-geometry contact raised
+    # numpy's "operands could not be broadcast" from inside the formulas, naming nothing
+    from rotorlab.bearing.hertz import point_contact
+
+    contact = point_contact(1.0, [1.0, 2.0], 1e9)
+    for call, name in ((contact.under_load, "load"), (contact.load_at, "deflection")):
+        for bad in (np.array([]), [1e-6, 2e-6, 3e-6]):
+            with pytest.raises(ValueError, match=rf"{name} of shape \(\d,\) does not broadcast"):
+                call(bad)
+    assert np.shape(contact.under_load([1.0, 2.0]).semi_major) == (2,)
+    assert np.shape(contact.load_at(1e-6)) == (2,)

@@ -551,9 +551,11 @@ class PointContact:
         Raises
         ------
         ValueError
-            If a load is negative, above 1e12 N or not finite.
+            If a load is negative, above 1e12 N or not finite, or the loads' shape does not
+            broadcast with the contact's (one load, or one per geometry of an array contact).
         """
         w = v.real_array("load", load, "N")
+        _check_broadcast("load", w, np.shape(self.R))
         if np.any(w > MAX_LOAD):
             raise ValueError(f"load={w[w > MAX_LOAD].ravel()[0]:.6g} N: a contact load must be "
                              f"at most {MAX_LOAD:g} N")
@@ -592,9 +594,11 @@ class PointContact:
         Raises
         ------
         ValueError
-            If a deflection is negative, above 100 m or not finite.
+            If a deflection is negative, above 100 m or not finite, or the deflections' shape
+            does not broadcast with the contact's.
         """
         d = v.real_array("deflection", deflection, "m")
+        _check_broadcast("deflection", d, np.shape(self.R))
         if np.any(d < 0.0):
             raise ValueError("deflection must be >= 0 m (a negative approach is a gap: no load)")
         if np.any(d > v.MAX_LENGTH):
@@ -602,6 +606,16 @@ class PointContact:
                              f"most {v.MAX_LENGTH:g} m")
         out = self.stiffness * d**1.5
         return float(out) if np.ndim(out) == 0 else out
+
+
+def _check_broadcast(name: str, values: np.ndarray, shape: tuple) -> None:
+    """Refuse, naming the argument, values whose shape does not broadcast with an array
+    contact's (numpy would raise its own message from deep inside the formulas)."""
+    try:
+        np.broadcast_shapes(values.shape, shape)
+    except ValueError:
+        raise ValueError(f"{name} of shape {values.shape} does not broadcast with the contact's "
+                         f"shape {shape}: give one value, or one per geometry") from None
 
 
 def _stiffness(k, first, second, R, ep):
