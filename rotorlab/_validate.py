@@ -265,3 +265,21 @@ def real_array(name: str, value, unit: str = "", *, positive_only: bool = False)
         bad = arr[arr <= 0.0].ravel()[0]
         raise ValueError(f"{name} contains {bad:.6g} {unit}".rstrip() + ": entries must be > 0")
     return arr
+
+
+def complex_array(name: str, value, unit: str = "") -> np.ndarray:
+    """A finite real or complex array, as given (booleans, strings, objects and ragged lists
+    refused, naming ``name``); the complex counterpart of :func:`real_array`."""
+    try:
+        arr = np.asarray(value)
+    except (TypeError, ValueError) as exc:  # ragged nested lists
+        raise TypeError(f"{name} must be an array of real or complex numbers, got "
+                        f"{value!r:.80}") from exc
+    if arr.dtype.kind not in "iufc":
+        raise TypeError(f"{name} must be an array of real or complex numbers, got "
+                        f"{type(value).__name__} {value!r:.80}"
+                        + (f" (of dtype {arr.dtype})" if arr.ndim else ""))
+    if not np.all(np.isfinite(arr)):
+        bad = arr[~np.isfinite(arr)].ravel()[0]
+        raise ValueError(f"{name} contains {bad} {unit}".rstrip() + ": every entry must be finite")
+    return arr

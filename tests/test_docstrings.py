@@ -38,8 +38,13 @@ import pytest
 LAYERS = ("bearing", "rotor", "linear", "sim", "signal", "plotting", "ui")
 #: The layers held to the stricter check (every parameter named).
 COMPLETE = ("rotorlab.sim", "rotorlab.ui")
-#: Modules of sim and ui whose public names outside ``__all__`` are checked too.
+#: Modules of sim and ui whose public names outside ``__all__`` are checked too, and the
+#: modules of ema (held to the stricter check).
 EXTRA_MODULES = (
+    "rotorlab.ema.measurement",
+    "rotorlab.ema.frf",
+    "rotorlab.ema.identify",
+    "rotorlab.ema.correlate",
     "rotorlab.sim.bearing_sim",
     "rotorlab.sim.rotor_sim",
     "rotorlab.sim.profiles",

@@ -15,7 +15,7 @@ GUI = {"plotly", "ipywidgets", "IPython", "anywidget"}
 #: docs/architecture.md: bearing → rotor → linear | sim → signal → plotting → ui, the
 #: canonical models (examples, and the thesis rig) between the analyses and the layers that
 #: only read results
-LAYERS = ("bearing", "rotor", "linear", "sim", "signal", "plotting", "ui")
+LAYERS = ("bearing", "rotor", "linear", "sim", "signal", "ema", "plotting", "ui")
 #: the course's exercises and their reference answers: computed with any analysis layer
 #: and model, drawn by none (notebooks show them); nothing in the package uses the course
 COURSE = "course"
@@ -24,7 +24,7 @@ FOUNDATION = ("units", "_validate", "_blas", "_dsp", "_lazy", "materials")
 #: the entry points that put the layers together: the curated re-exports of ``rotorlab``
 #: (lazy, by name), the console script and the app server; they may import any layer
 ENTRY_POINTS = ("__init__", "cli", "_server")
-_BELOW_EXAMPLES = {"signal", "plotting", "ui"}
+_BELOW_EXAMPLES = {"signal", "ema", "plotting", "ui"}
 #: the canonical models: textbook rotors (examples) and the thesis rig (rig), independent of
 #: each other
 MODELS = {"examples", "rig"}
@@ -34,13 +34,16 @@ _ENTRY = set(ENTRY_POINTS)
 _NO_COURSE = {COURSE}
 FORBIDDEN = {
     **{name: set(LAYERS) | MODELS | _ENTRY | _NO_COURSE for name in FOUNDATION},
-    "bearing": {"rotor", "linear", "sim", "signal", "plotting", "ui"} | MODELS | _ENTRY
+    "bearing": {"rotor", "linear", "sim", "signal", "ema", "plotting", "ui"} | MODELS | _ENTRY
                | _NO_COURSE,
-    "rotor": {"linear", "sim", "signal", "plotting", "ui"} | MODELS | _ENTRY | _NO_COURSE,
-    "linear": {"sim", "signal", "plotting", "ui"} | MODELS | _ENTRY | _NO_COURSE,
-    "sim": {"linear", "signal", "plotting", "ui"} | MODELS | _ENTRY | _NO_COURSE,
+    "rotor": {"linear", "sim", "signal", "ema", "plotting", "ui"} | MODELS | _ENTRY
+             | _NO_COURSE,
+    "linear": {"sim", "signal", "ema", "plotting", "ui"} | MODELS | _ENTRY | _NO_COURSE,
+    "sim": {"linear", "signal", "ema", "plotting", "ui"} | MODELS | _ENTRY | _NO_COURSE,
     **{name: _BELOW_EXAMPLES | (MODELS - {name}) | _ENTRY | _NO_COURSE for name in MODELS},
-    "signal": {"plotting", "ui"} | _ENTRY | _NO_COURSE,
+    "signal": {"ema", "plotting", "ui"} | _ENTRY | _NO_COURSE,
+    # the virtual modal test: a linear model's response, the processing of its records
+    "ema": {"sim", "plotting", "ui"} | _ENTRY | _NO_COURSE,
     "plotting": {"ui"} | _ENTRY | _NO_COURSE,
     "ui": _ENTRY | _NO_COURSE,
     COURSE: {"plotting", "ui"} | _ENTRY,
@@ -105,7 +108,7 @@ def test_layers(path):
 def test_the_rows_follow_the_architecture():
     # each layer is forbidden every layer below it and none itself, so the table cannot
     # drift from the picture
-    order = {name: i for i, name in enumerate(("bearing", "rotor", "linear", "signal",
+    order = {name: i for i, name in enumerate(("bearing", "rotor", "linear", "signal", "ema",
                                                 "plotting", "ui"))}
     order["sim"] = order["linear"]
     for upper, i in order.items():
