@@ -543,8 +543,9 @@ def test_mac_of_a_shape_with_itself_is_one_and_scaling_invariant():
 
 def test_mac_is_symmetric_and_matches_the_definition():
     """mac(a, b) = mac(b, a)ᵀ (to 1e-15: the BLAS kernel may sum aᴴb and bᴴa in another
-    order, seen 1 ulp apart under OpenBLAS Sandybridge); each entry equals |a_iᴴ b_j|²/((a_iᴴa_i)(b_jᴴb_j))
-    computed with np.vdot, one pair at a time (1e-13), and lies in [0, 1] (Cauchy–Schwarz)."""
+    order, seen 1 ulp apart under OpenBLAS Sandybridge); each entry equals
+    |a_iᴴ b_j|²/((a_iᴴa_i)(b_jᴴb_j)) computed with np.vdot, one pair at a time (1e-13), and
+    lies in [0, 1] (Cauchy–Schwarz)."""
     rng = np.random.default_rng(41)
     a, b = _shapes(rng, 9, 3), _shapes(rng, 9, 5)
     m = mac(a, b)

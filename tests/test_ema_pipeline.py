@@ -47,8 +47,8 @@ def test_a_clean_test_identifies_the_models_modes(identified, direction):
     # issue 13 §4 asks 0.2 % of modal for a clean test; noise-free records of the exact
     # model leave only the estimator's fit: measured ≤ 1.2e-5 in frequency and ≤ 1e-4 in
     # damping over three BLAS kernels (the vertical mode seen by a horizontal hit is the
-    # least accurate: it is barely excited), so 1e-4 and 1e-2 here. Both are the undamped natural frequency |λ|/2π
-    # (modal's frequencies_hz is the damped one, lower by ζ²/2 = 2e-4 at 2 %).
+    # least accurate: it is barely excited), so 1e-4 and 1e-2 here. Both are the undamped
+    # natural frequency |λ|/2π (modal's frequencies_hz is the damped one, ζ²/2 = 2e-4 lower).
     modes, model = identified[direction]
     f_model = model.natural_frequencies_hz
     zeta_model = model.damping_ratios
