@@ -163,3 +163,12 @@ def test_at_least_two_drawings_and_static_figures(number):
     images = [o for c in built(number).cells for o in c.get("outputs", ())
               if "image/png" in o.get("data", {})]
     assert len(images) >= 2, "the committed notebook shows its figures without a kernel"
+
+
+@pytest.mark.parametrize("number", sorted(SOURCES))
+def test_committed_notebooks_are_light(number):
+    # a notebook is read on a code-hosting site and cloned by every student: no widget
+    # state, under 1 MB with its static figures (the build's image budget keeps it there)
+    path = SOURCES[number].with_suffix(".ipynb")
+    assert path.stat().st_size < 1_000_000, f"{path.name}: {path.stat().st_size} bytes"
+    assert "widgets" not in built(number).metadata

@@ -24,8 +24,9 @@ Python that runs this script (the venv's), and writes ``NN_name.ipynb`` stripped
   ``# NBVAL_CHECK_OUTPUT``; those hold the plain, rounded, deterministic numbers nbval compares,
   their consecutive stream outputs merged into one (the kernel splits printing by timing);
 * the figures a cell shows with plotly are kept as PNG images (the kernel's plotly renderer
-  is ``png``: kaleido with the system's Chromium), each at most 160 kB, so that a reader
-  without a kernel sees them; a student's kernel shows the interactive figures instead;
+  is ``png``: kaleido with the system's Chromium), each at most 160 kB and 600 kB in all
+  (later figures keep none), so that a reader without a kernel sees them and the notebook
+  stays under 1 MB; a student's kernel shows the interactive figures instead;
 * cells tagged ``solution`` (an exercise's solution) are folded: JupyterLab shows them as
   "..." until clicked (``metadata.jupyter.source_hidden``/``outputs_hidden``);
 * no widget state, no execution timings; the kernelspec is ``python3`` and the language info is
@@ -72,8 +73,11 @@ SOLUTION = "solution"
 #: system's Chromium), the static figures of the committed notebooks; a student's kernel keeps
 #: plotly's interactive default
 STATIC_RENDERER = "png"
-#: the most a static image may weigh, bytes (they are committed)
+#: the most a static image may weigh, and all of a notebook's together, bytes (they are
+#: committed, base64-encoded: 600 kB of images keep a notebook under 1 MB); figures past the
+#: budget keep no image (a reader without a kernel sees the earlier ones)
 STATIC_MAX_BYTES = 160_000
+STATIC_BUDGET_BYTES = 600_000
 EDITIONS = ("student", "instructor")
 FORMAT = "md:myst"
 KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}
@@ -220,6 +224,7 @@ def strip(nb: nbformat.NotebookNode) -> nbformat.NotebookNode:
     """Drop widget state and every output except those of NBVAL_CHECK_OUTPUT cells, whose
     consecutive stream outputs are merged, and the static images of figures."""
     nb.metadata.pop("widgets", None)
+    spent = 0
     for cell in nb.cells:
         if cell.cell_type != "code":
             continue
@@ -227,15 +232,19 @@ def strip(nb: nbformat.NotebookNode) -> nbformat.NotebookNode:
         if is_checked(cell):
             cell.outputs = _merged_streams(cell.outputs)
             continue
-        cell.outputs = [o for o in cell.outputs if is_static_figure(o)]
-        if not cell.outputs:  # nbval refuses a cell with outputs and no execution count
-            cell.execution_count = None
-        for output in cell.outputs:
-            output.metadata = {}
+        kept = []
+        for output in (o for o in cell.outputs if is_static_figure(o)):
             size = len(output.data["image/png"]) * 3 // 4
             if size > STATIC_MAX_BYTES:
                 raise SystemExit(f"cell {cell.id}: a static figure of {size / 1e3:.0f} kB, more "
                                  f"than {STATIC_MAX_BYTES / 1e3:.0f} kB; make it smaller")
+            if spent + size <= STATIC_BUDGET_BYTES:
+                output.metadata = {}
+                kept.append(output)
+                spent += size
+        cell.outputs = kept
+        if not cell.outputs:  # nbval refuses a cell with outputs and no execution count
+            cell.execution_count = None
     return nb
 
 
