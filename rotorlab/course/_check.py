@@ -9,7 +9,7 @@ from numbers import Real
 
 import numpy as np
 
-from ._exercise import EXERCISE_ID, UNIT_SLIPS, Choice, Exercise, Numeric, Open, Verdict
+from ._exercise import UNIT_SLIPS, Choice, Exercise, Numeric, Open, Verdict, _check_id
 
 #: the notebooks that pose exercises: their registries are modules ``nbNN`` of this package
 NOTEBOOKS = ("01", "02", "03", "04", "05", "06", "07", "08", "10")
@@ -25,13 +25,10 @@ def exercises(notebook: str) -> tuple[Exercise, ...]:
 
 def exercise(exercise_id: str) -> Exercise:
     """The exercise with id ``"NN.k"``."""
-    match = EXERCISE_ID.match(exercise_id) if isinstance(exercise_id, str) else None
-    if match is None:
-        raise ValueError(f"exercise_id={exercise_id!r}: an exercise id is 'NN.k', notebook NN "
-                         "and exercise k, e.g. '04.1'")
-    found = {e.id: e for e in exercises(match.group(1))}
+    notebook = _check_id(exercise_id)[:2]
+    found = {e.id: e for e in exercises(notebook)}
     if exercise_id not in found:
-        raise ValueError(f"exercise_id={exercise_id!r}: notebook {match.group(1)} has the "
+        raise ValueError(f"exercise_id={exercise_id!r}: notebook {notebook} has the "
                          f"exercises {', '.join(found)}")
     return found[exercise_id]
 

@@ -123,15 +123,8 @@ class Sketch:
         depth = 0.06 * abs(x1 - x0) if depth is None else depth
         self.line([x0, x1], [y, y], color=INK, width=2)
         sign = -1.0 if below else 1.0
-        n = max(4, int(abs(x1 - x0) / depth))
-        xs = np.linspace(x0, x1, n + 1)[1:]
-        hx, hy = [], []
-        for x in xs:
-            hx += [x, x - depth, None]
-            hy += [y, y + sign * depth, None]
-        self.traces.append(go.Scatter(x=hx, y=hy, mode="lines", hoverinfo="skip",
-                                      line=dict(color=color, width=1)))
-        return self
+        xs = np.linspace(x0, x1, max(4, int(abs(x1 - x0) / depth)) + 1)[1:]
+        return self._hatch(xs, np.full_like(xs, y), -depth, sign * depth, color)
 
     def wall(self, x: float, y0: float, y1: float, *, left: bool = True,
              depth: float | None = None, color: str = HATCH) -> Sketch:
@@ -139,11 +132,15 @@ class Sketch:
         depth = 0.06 * abs(y1 - y0) if depth is None else depth
         self.line([x, x], [y0, y1], color=INK, width=2)
         sign = -1.0 if left else 1.0
-        n = max(4, int(abs(y1 - y0) / depth))
+        ys = np.linspace(y0, y1, max(4, int(abs(y1 - y0) / depth)) + 1)[1:]
+        return self._hatch(np.full_like(ys, x), ys, sign * depth, -depth, color)
+
+    def _hatch(self, xs, ys, dx: float, dy: float, color: str) -> Sketch:
+        """Short strokes from each point (x, y) to (x + dx, y + dy), as one trace."""
         hx, hy = [], []
-        for y in np.linspace(y0, y1, n + 1)[1:]:
-            hx += [x, x + sign * depth, None]
-            hy += [y, y - depth, None]
+        for x, y in zip(xs, ys, strict=True):
+            hx += [float(x), float(x + dx), None]
+            hy += [float(y), float(y + dy), None]
         self.traces.append(go.Scatter(x=hx, y=hy, mode="lines", hoverinfo="skip",
                                       line=dict(color=color, width=1)))
         return self
